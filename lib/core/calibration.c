@@ -1,0 +1,115 @@
+/* mmg_load_calibration / mmg_set_temperature: the plant model from a
+ * calibration table instead of the configured sense parameters. */
+#include <math.h>
+#include <string.h>
+
+#include "core/internal.h"
+
+#define PI 3.14159265358979323846
+
+static int same(double a, double b) { return fabs(a - b) <= 1e-12 * fmax(fabs(a), fabs(b)); }
+
+static void sense_from(const mmg_config *c, const double par[5], mmg_sense *p)
+{
+    p->w0 = 2.0 * PI * par[0];
+    p->a = p->w0 / (2.0 * par[1]);
+    p->m = par[2];
+    p->phi_p = par[3];
+    p->wd = 2.0 * PI * c->drive_freq_hz;
+    p->wm = 2.0 * PI * c->pump_freq_hz;
+}
+
+static int close_c(mmg_cplx a, double re, double im)
+{
+    double d = hypot(a.re - re, a.im - im), s = hypot(re, im);
+    return d <= 1e-9 * s;
+}
+
+/* Plant at temperature t from a parsed table; checks stability and the
+ * configured limits (sense frequency range). */
+static int plant_at(const mmg_config *c, const mmg_table_view *v, double t, mmg_plant *pl)
+{
+    double par[5];
+    mmg_sense p;
+    int rc = mmg_table_interp(v, t, par);
+    if (rc != MMG_OK)
+        return rc;
+    /* the same limits mmg_config_check applies to the sense fields */
+    if (!(par[0] >= 0.5 * c->drive_freq_hz && par[0] <= 1.5 * c->drive_freq_hz) ||
+        !(par[1] >= 1.0 && par[1] <= 1e9) || !(par[2] >= 0.0) ||
+        (c->method == MMG_METHOD_MODEL && !(par[2] > 0.0)) || !(fabs(par[3]) <= 1e3) ||
+        !(fabs(par[4]) >= 1e-30 && fabs(par[4]) <= 1e30))
+        return MMG_E_CAL_FIELD;
+    sense_from(c, par, &p);
+    if (!(par[2] < mmg_threshold_first_order(&p)))
+        return MMG_E_THRESHOLD;
+    rc = mmg_plant_build(&p, c->drive_phase_rad, par[4], pl);
+    if (rc == -2)
+        return MMG_E_THRESHOLD;
+    return rc == 0 ? MMG_OK : MMG_E_CAL_FIELD;
+}
+
+MMG_API int mmg_load_calibration(mmg *h, const void *blob, size_t len)
+{
+    mmg_table_view v;
+    mmg_plant pl;
+    uint32_t i;
+    double t_ref;
+    int rc;
+
+    if (!h || !blob)
+        return MMG_E_NULL;
+    rc = mmg_table_parse(blob, len, &v);
+    if (rc != MMG_OK)
+        return rc;
+    if (!same(v.built_for.sample_rate_hz, h->cfg.sample_rate_hz) ||
+        !same(v.built_for.drive_freq_hz, h->cfg.drive_freq_hz) ||
+        !(fabs(v.built_for.drive_phase_rad - h->cfg.drive_phase_rad) <= 1e-12) ||
+        !same(v.built_for.pump_freq_hz, h->cfg.pump_freq_hz))
+        return MMG_E_CAL_MISMATCH;
+    /* every grid point must be stable and carry the responses this
+     * library computes for it (a table for another model is refused) */
+    for (i = 0; i < v.npoints; i++) {
+        mmg_plant pi;
+        rc = plant_at(&h->cfg, &v, mmg_table_point(&v, i, MMG_TP_T), &pi);
+        if (rc != MMG_OK)
+            return rc;
+        if (!close_c(pi.dc_r, mmg_table_point(&v, i, MMG_TP_DCR), mmg_table_point(&v, i, MMG_TP_DCR + 1)) ||
+            !close_c(pi.beat_r, mmg_table_point(&v, i, MMG_TP_BEATR),
+                     mmg_table_point(&v, i, MMG_TP_BEATR + 1)) ||
+            !close_c(pi.dc_q, mmg_table_point(&v, i, MMG_TP_DCQ), mmg_table_point(&v, i, MMG_TP_DCQ + 1)) ||
+            !close_c(pi.beat_q, mmg_table_point(&v, i, MMG_TP_BEATQ),
+                     mmg_table_point(&v, i, MMG_TP_BEATQ + 1)) ||
+            !(fabs(pi.floquet_max - mmg_table_point(&v, i, MMG_TP_FLOQ)) <= 1e-6))
+            return MMG_E_CAL_FIELD;
+    }
+    t_ref = mmg_table_get_f64(v.blob + 64);
+    rc = plant_at(&h->cfg, &v, t_ref, &pl);
+    if (rc == MMG_E_TEMPERATURE)
+        return MMG_E_CAL_FIELD; /* reference temperature outside its own axis */
+    if (rc != MMG_OK)
+        return rc;
+    v.loaded = 1;
+    h->table = v;
+    h->temperature = t_ref;
+    mmg__handle_set_plant(h, &pl);
+    return MMG_OK;
+}
+
+MMG_API int mmg_set_temperature(mmg *h, double t_celsius)
+{
+    mmg_plant pl;
+    int rc;
+    if (!h)
+        return MMG_E_NULL;
+    if (!isfinite(t_celsius))
+        return MMG_E_RANGE;
+    if (!h->table.loaded)
+        return MMG_E_NO_CALIBRATION;
+    rc = plant_at(&h->cfg, &h->table, t_celsius, &pl);
+    if (rc != MMG_OK)
+        return rc;
+    h->temperature = t_celsius;
+    mmg__handle_set_plant(h, &pl);
+    return MMG_OK;
+}

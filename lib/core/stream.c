@@ -1,0 +1,171 @@
+/* The streaming path: feeding samples, decimated outputs into the
+ * estimator, positions and attitude. */
+#include <math.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "dsp/nco.h"
+
+#define BEAT_REANCHOR 64 /* outputs between exact beat-phasor recomputations */
+#define SHORT_GAP 3      /* lost outputs bridged by extrapolation without blanking */
+
+static void ring_push(mmg *h, mmg_cplx z, uint64_t b)
+{
+    mmg_output *o;
+    uint32_t idx;
+    if (!h->ring_cap)
+        return;
+    idx = (h->ring_head + h->ring_count) % h->ring_cap;
+    if (h->ring_count == h->ring_cap) {
+        h->ring_head = (h->ring_head + 1) % h->ring_cap;
+        h->ring_dropped++;
+    } else {
+        h->ring_count++;
+    }
+    o = &h->ring[idx];
+    {
+        mmg_cplx zc = mmg_cdiv(z, h->gains.H[0]);
+        o->t_s = (double)(b * (uint64_t)h->chain.n + (uint64_t)h->chain.n - 1u) /
+                 h->cfg.sample_rate_hz;
+        o->z_re = zc.re;
+        o->z_im = zc.im;
+        o->beta_rad = h->beta;
+    }
+}
+
+/* One CIC3 output y_b: bridge lost samples, low-pass, regression. */
+static void emit_output(mmg *h, mmg_cplx y, int tainted)
+{
+    uint64_t b = h->out_index;
+    mmg_cplx z, e = h->ephasor;
+
+    if (tainted) {
+        /* the output's window lost samples: a smooth stand-in keeps the IIR
+         * near the signal (linear extrapolation, then hold), and the
+         * estimator skips it */
+        if (h->gap < SHORT_GAP)
+            y = mmg_csub(mmg_cscale(h->yhist[0], 2.0), h->yhist[1]);
+        else
+            y = h->yhist[0];
+        h->gap++;
+    } else {
+        if (h->gap > SHORT_GAP)
+            h->blank_until = b + h->blank_len; /* the IIR still remembers the stand-ins */
+        h->gap = 0;
+    }
+    h->yhist[1] = h->yhist[0];
+    h->yhist[0] = y;
+    z = mmg_iir_step(&h->chain.iir, &h->iir, y);
+    ring_push(h, z, b);
+
+    if (b >= h->seg_first) {
+        if (!h->seg_started) {
+            mmg_lsq_start(&h->lsq, h->cfg.method, h->plant.ntr, h->gstep, &h->gains);
+            h->seg_started = 1;
+        }
+        if (!tainted && b >= h->blank_until)
+            mmg_lsq_add(&h->lsq, z, e);
+        mmg_lsq_tick(&h->lsq);
+    }
+
+    h->out_index++;
+    h->beat_phase = mmg_u128_add(h->beat_phase, h->beat_step);
+    if (h->out_index % BEAT_REANCHOR == 0)
+        h->ephasor = mmg_cexpi(mmg_nco_angle(h->beat_phase));
+    else
+        h->ephasor = mmg_cmul(h->ephasor, h->estep);
+}
+
+#define FEED_BODY(RUN)                                                                  \
+    const int nblk = h->fe.n;                                                           \
+    if (!h || (!s && n))                                                                \
+        return MMG_E_NULL;                                                              \
+    while (n) {                                                                         \
+        size_t k = (size_t)(nblk - h->fe.j);                                            \
+        size_t bad;                                                                     \
+        if (k > n)                                                                      \
+            k = n;                                                                      \
+        bad = RUN(&h->fe, s, k);                                                        \
+        h->samples += k;                                                                \
+        h->rejected += bad;                                                             \
+        s += k;                                                                         \
+        n -= k;                                                                         \
+        if (h->fe.j == nblk) {                                                          \
+            int tainted;                                                                \
+            mmg_cplx y = mmg_frontend_block_end(&h->fe, &tainted);                      \
+            emit_output(h, y, tainted);                                                 \
+        }                                                                               \
+    }                                                                                   \
+    return MMG_OK
+
+MMG_API int mmg_feed_samples(mmg *h, const float *s, size_t n)
+{
+    if (!h)
+        return MMG_E_NULL;
+    {
+        FEED_BODY(mmg_frontend_run_f32);
+    }
+}
+
+MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n)
+{
+    if (!h)
+        return MMG_E_NULL;
+    {
+        FEED_BODY(mmg_frontend_run_f64);
+    }
+}
+
+/* Fold the current segment's estimate into its position record. */
+static void finish_segment(mmg *h)
+{
+    mmg_seg_est est;
+    if (h->seg_started && mmg_segment_estimate(&h->lsq, h->chain.noise_kappa, &est) == 0)
+        mmg_positions_add(&h->pos, h->beta, h->roll, h->pitch, est.rate, est.rate_var, est.n);
+    h->seg_started = 0;
+    memset(&h->lsq, 0, sizeof(h->lsq));
+}
+
+MMG_API int mmg_set_position(mmg *h, double body_angle_rad)
+{
+    if (!h)
+        return MMG_E_NULL;
+    if (!isfinite(body_angle_rad) || fabs(body_angle_rad) > 1e3)
+        return MMG_E_RANGE;
+    if (mmg_positions_full_for(&h->pos, body_angle_rad, h->roll, h->pitch))
+        return MMG_E_POSITIONS;
+    finish_segment(h);
+    h->beta = body_angle_rad;
+    /* +1: the block in progress straddles the start of the move */
+    h->seg_first = h->out_index + 1 + h->settle_position;
+    return MMG_OK;
+}
+
+MMG_API int mmg_set_attitude(mmg *h, double roll_rad, double pitch_rad)
+{
+    const double lim = 0.5 * 3.14159265358979323846;
+    if (!h)
+        return MMG_E_NULL;
+    if (!isfinite(roll_rad) || !isfinite(pitch_rad) || !(fabs(roll_rad) < lim) ||
+        !(fabs(pitch_rad) < lim))
+        return MMG_E_RANGE;
+    h->roll = roll_rad;
+    h->pitch = pitch_rad;
+    return MMG_OK;
+}
+
+MMG_API int mmg_read_output(mmg *h, mmg_output *buf, size_t cap, size_t *n)
+{
+    size_t k = 0;
+    if (!h || !n || (!buf && cap))
+        return MMG_E_NULL;
+    while (k < cap && h->ring_count) {
+        buf[k++] = h->ring[h->ring_head];
+        h->ring_head = (h->ring_head + 1) % h->ring_cap;
+        h->ring_count--;
+    }
+    *n = k;
+    return MMG_OK;
+}
+
+MMG_API unsigned long long mmg_output_dropped(const mmg *h) { return h ? h->ring_dropped : 0; }

@@ -1,0 +1,68 @@
+# libmmg: the runtime. Its internals are one static (PIC) library so that
+# libmmg-cal and the white-box tests can link them; only mmg_* public
+# functions are exported from the shared object (visibility + version map).
+mmg_c_args = ['-DMMG_BUILDING']
+
+runtime_sources = files(
+  'common/msg.c',
+  'dsp/nco.c',
+  'dsp/frontend.c',
+  'dsp/biquad.c',
+  'dsp/chain.c',
+  'model/hill.c',
+  'model/averaged.c',
+  'model/floquet.c',
+  'model/geometry.c',
+  'model/plant.c',
+  'estim/herm.c',
+  'estim/lsq.c',
+  'estim/segment.c',
+  'estim/positions.c',
+  'table/table.c',
+  'core/config.c',
+  'core/error.c',
+  'core/handle.c',
+  'core/stream.c',
+  'core/azimuth.c',
+  'core/calibration.c',
+)
+
+mapfile = files('libmmg.map')
+vflag = '-Wl,--version-script,@0@'.format(meson.current_source_dir() / 'libmmg.map')
+mmg_link_args = []
+if cc.has_multi_link_arguments(vflag)
+  mmg_link_args += vflag
+endif
+
+mmg_internal = static_library('mmg_internal', runtime_sources,
+  include_directories : [inc, libinc],
+  c_args : mmg_c_args + ['-DMMG_STATIC'],
+  dependencies : libm,
+  pic : true,
+  gnu_symbol_visibility : 'hidden')
+
+mmg_lib = both_libraries('mmg',
+  link_whole : mmg_internal,
+  dependencies : libm,
+  link_args : mmg_link_args,
+  link_depends : mapfile,
+  version : mmg_libversion,
+  soversion : mmg_soversion,
+  install : true)
+
+mmg_dep = declare_dependency(include_directories : inc,
+  link_with : mmg_lib.get_shared_lib(), dependencies : libm)
+mmg_static_dep = declare_dependency(include_directories : inc,
+  compile_args : '-DMMG_STATIC', link_with : mmg_lib.get_static_lib(), dependencies : libm)
+# white-box tests: internals plus the private include path
+mmg_internal_dep = declare_dependency(include_directories : [inc, libinc],
+  compile_args : '-DMMG_STATIC', link_with : mmg_internal, dependencies : libm)
+meson.override_dependency('mmg', mmg_dep)
+
+install_headers('../include/mmg/mmg.h', subdir : 'mmg')
+pkg = import('pkgconfig')
+pkg.generate(mmg_lib.get_shared_lib(), name : 'mmg',
+  filebase : 'mmg',
+  description : 'Parametrically excited MEMS gyrocompass runtime (true-north azimuth)',
+  libraries_private : libm,
+  version : meson.project_version())

@@ -1,0 +1,63 @@
+#include "model/plant.h"
+
+#include <math.h>
+
+int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out)
+{
+    mmg_hill hill;
+    mmg_floquet fl;
+    mmg_cplx a0, am1, rot;
+    double Tp = 2.0 * 3.14159265358979323846 / p->wm;
+    double Delta = p->wm - 2.0 * p->wd;
+    int j;
+
+    out->p = *p;
+    out->phi_d = phi_d;
+    out->scale = scale;
+    out->forcing_per_rate =
+        fabs(scale) * mmg_cabs(mmg_c(p->w0 * p->w0 - p->wd * p->wd, 2.0 * p->a * p->wd));
+    if (scale < 0.0)
+        out->forcing_per_rate = -out->forcing_per_rate;
+    out->m_th = mmg_threshold_first_order(p);
+
+    if (mmg_floquet_compute(p, &fl) != 0)
+        return -1;
+    out->floquet_max = fl.mu_max;
+    if (!(fl.mu_max < 1.0))
+        return -2;
+
+    if (mmg_hill_solve(p, &hill) != 0)
+        return -1;
+    out->harmonics = hill.K;
+    a0 = mmg_hill_coef(&hill, 0);
+    am1 = mmg_hill_coef(&hill, -1);
+    rot = mmg_cexpi(-2.0 * phi_d);
+    /* F_r = 1 is F̂ = −i e^{iφd}; F_q = 1 is F̂ = e^{iφd}; z = (A0 + conj(A−1) e^{iΔt}) e^{−iφd} */
+    out->dc_q = a0;
+    out->beat_q = mmg_cmul(mmg_cconj(am1), rot);
+    out->dc_r = mmg_cmul(mmg_c(0.0, -1.0), a0);
+    out->beat_r = mmg_cmul(mmg_c(0.0, 1.0), out->beat_q);
+    out->g_dc = mmg_cscale(out->dc_q, out->forcing_per_rate);
+    out->g_beat = mmg_cscale(out->beat_q, out->forcing_per_rate);
+
+    /* Homogeneous modes: α_h = e^{νt}·q(t), q anti-periodic over T_p when
+     * −μ = e^{νT_p} is near the positive real axis; demodulated at Ω such a
+     * mode is g·e^{(ν + iΔ/2)t}. Modes with Re(−μ) <= 0 sit near ±ω_m/2
+     * away from baseband and are removed by the low-pass. */
+    out->ntr = 0;
+    out->slow_rate = p->a;
+    for (j = 0; j < 2; j++) {
+        mmg_cplx negmu = mmg_cscale(fl.mu[j], -1.0);
+        mmg_cplx nu;
+        if (!(negmu.re > 0.0) || mmg_cabs(negmu) == 0.0)
+            continue;
+        nu = mmg_cscale(mmg_clog(negmu), 1.0 / Tp);
+        out->lambda[out->ntr] = mmg_c(nu.re, nu.im + 0.5 * Delta);
+        if (out->ntr == 0 || -nu.re < out->slow_rate)
+            out->slow_rate = -nu.re;
+        out->ntr++;
+    }
+    if (out->ntr == 0)
+        out->slow_rate = p->a;
+    return 0;
+}

@@ -1,0 +1,31 @@
+/* The runtime's plant reference model: everything the estimator needs to
+ * know about eq. (7) for one set of sense parameters, solved exactly at
+ * create time and whenever the parameters change. */
+#ifndef MMG_MODEL_PLANT_H
+#define MMG_MODEL_PLANT_H
+
+#include "model/floquet.h"
+#include "model/hill.h"
+
+typedef struct mmg_plant {
+    mmg_sense p;
+    double phi_d;          /* drive phase, rad */
+    double scale;          /* scale_factor, output units per rad/s (unpumped) */
+    double forcing_per_rate; /* S·|ω0² − Ω² + 2iaΩ|: output units/s² per rad/s */
+    /* demodulated z = D + B e^{iΔt} per unit forcing (output units/s²) */
+    mmg_cplx dc_r, beat_r;  /* F_r = 1 */
+    mmg_cplx dc_q, beat_q;  /* F_q = 1 */
+    /* in rate units: DC = b_f + g_dc·(q − iΦ̇y), beat = g_beat·(q + iΦ̇y) */
+    mmg_cplx g_dc, g_beat;
+    int harmonics;          /* K used by Hill's method */
+    double m_th;            /* first-order threshold */
+    double floquet_max;     /* largest |μ| over one pump period */
+    int ntr;                /* homogeneous modes that land near baseband (0..2) */
+    mmg_cplx lambda[2];     /* their baseband exponents, 1/s (Re < 0) */
+    double slow_rate;       /* slowest decay rate of those modes, 1/s */
+} mmg_plant;
+
+/* Returns 0; -1 if Hill's system is singular; -2 if unstable (|μ| >= 1). */
+int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out);
+
+#endif

@@ -1,0 +1,356 @@
+#include "synth.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define EARTH 7.2921150e-5
+#define SUBSTEPS 16
+
+void synth_default(synth_params *p)
+{
+    memset(p, 0, sizeof(*p));
+    mmg_config_init(&p->dev);
+    p->rate_override = NAN;
+    p->seed = 1;
+}
+
+double synth_earth_rate_y(double psi, double beta, double lat, double roll, double pitch)
+{
+    double y = psi + beta, wn = EARTH * cos(lat), wd = -EARTH * sin(lat);
+    return wn * (cos(y) * sin(pitch) * sin(roll) - sin(y) * cos(roll)) + wd * cos(pitch) * sin(roll);
+}
+
+/* Dense complex Gaussian elimination with partial pivoting. */
+int synth_hill(double w0, double a, double m, double phi_p, double wd, double wm, double complex *ak)
+{
+    enum { N = 2 * SYNTH_K + 1 };
+    double complex M[N][N + 1];
+    int i, j, k;
+    memset(M, 0, sizeof(M));
+    for (i = 0; i < N; i++) {
+        int kk = i - SYNTH_K;
+        double w = wd + kk * wm;
+        M[i][i] = w0 * w0 - w * w + 2.0 * I * a * w;
+        /* ω0² m sin(ω_m t − φp)·α: sin = (e^{i·} − e^{−i·})/(2i) */
+        if (i > 0)
+            M[i][i - 1] = w0 * w0 * m / (2.0 * I) * cexp(-I * phi_p);
+        if (i < N - 1)
+            M[i][i + 1] = -w0 * w0 * m / (2.0 * I) * cexp(I * phi_p);
+        M[i][N] = (kk == 0) ? 1.0 : 0.0;
+    }
+    for (k = 0; k < N; k++) {
+        int piv = k;
+        for (i = k + 1; i < N; i++)
+            if (cabs(M[i][k]) > cabs(M[piv][k]))
+                piv = i;
+        if (cabs(M[piv][k]) == 0.0)
+            return -1;
+        if (piv != k)
+            for (j = 0; j <= N; j++) {
+                double complex t = M[k][j];
+                M[k][j] = M[piv][j];
+                M[piv][j] = t;
+            }
+        for (i = k + 1; i < N; i++) {
+            double complex f = M[i][k] / M[k][k];
+            for (j = k; j <= N; j++)
+                M[i][j] -= f * M[k][j];
+        }
+    }
+    for (i = N - 1; i >= 0; i--) {
+        double complex v = M[i][N];
+        for (j = i + 1; j < N; j++)
+            v -= M[i][j] * ak[j];
+        ak[i] = v / M[i][i];
+    }
+    return 0;
+}
+
+static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+static uint64_t next64(synth *s)
+{
+    /* xoroshiro128+ */
+    uint64_t s0 = s->rng[0], s1 = s->rng[1], r = s0 + s1;
+    s1 ^= s0;
+    s->rng[0] = rotl(s0, 24) ^ s1 ^ (s1 << 16);
+    s->rng[1] = rotl(s1, 37);
+    return r;
+}
+
+static double uniform(synth *s) { return ((double)(next64(s) >> 11) + 0.5) * 0x1p-53; }
+
+static double gauss(synth *s)
+{
+    double u, v;
+    if (s->have_spare) {
+        s->have_spare = 0;
+        return s->spare;
+    }
+    u = uniform(s);
+    v = uniform(s);
+    s->spare = sqrt(-2.0 * log(u)) * sin(2.0 * PI * v);
+    s->have_spare = 1;
+    return sqrt(-2.0 * log(u)) * cos(2.0 * PI * v);
+}
+
+double synth_rate(const synth *s)
+{
+    if (isfinite(s->p.rate_override))
+        return s->p.rate_override;
+    return synth_earth_rate_y(s->p.heading, s->beta, s->p.dev.latitude_rad, s->p.roll, s->p.pitch) +
+           s->p.bias;
+}
+
+static void update_forcing(synth *s)
+{
+    double Fr = s->forcing_per_rate * synth_rate(s), Fq = s->forcing_per_rate * s->p.quad;
+    s->Fhat = (Fq - I * Fr) * cexp(I * s->p.dev.drive_phase_rad);
+}
+
+/* exp(i·2π·frac(n·f/fs)) with the fraction taken in long double */
+static double complex phasor(uint64_t n, double f, double fs)
+{
+    long double c = fmodl((long double)n * ((long double)f / (long double)fs), 1.0L);
+    double cd = (double)c;
+    return cexp(2.0 * PI * I * cd);
+}
+
+/* steady state α and α' at sample n */
+static void steady(const synth *s, uint64_t n, double *x, double *v)
+{
+    double complex E = phasor(n, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz);
+    double complex P = phasor(n, s->p.dev.pump_freq_hz, s->p.dev.sample_rate_hz);
+    double complex Pk = 1.0, Pinv = conj(P), sum = 0.0, dsum = 0.0;
+    int k;
+    /* k = 0 .. K, then negative */
+    for (k = 0; k <= SYNTH_K; k++) {
+        double complex A = s->Fhat * s->a_k[k + SYNTH_K];
+        sum += A * Pk;
+        dsum += I * (s->wd + k * s->wm) * A * Pk;
+        Pk *= P;
+    }
+    Pk = Pinv;
+    for (k = -1; k >= -SYNTH_K; k--) {
+        double complex A = s->Fhat * s->a_k[k + SYNTH_K];
+        sum += A * Pk;
+        dsum += I * (s->wd + k * s->wm) * A * Pk;
+        Pk *= Pinv;
+    }
+    *x = creal(E * sum);
+    *v = creal(E * dsum);
+}
+
+static void set_plant(synth *s)
+{
+    s->w0 = 2.0 * PI * s->p.dev.sense_freq_hz;
+    s->a = s->w0 / (2.0 * s->p.dev.sense_q);
+    s->wd = 2.0 * PI * s->p.dev.drive_freq_hz;
+    s->wm = 2.0 * PI * s->p.dev.pump_freq_hz;
+    synth_hill(s->w0, s->a, s->p.dev.pump_depth, s->p.dev.pump_phase_rad, s->wd, s->wm, s->a_k);
+    s->forcing_per_rate =
+        s->p.dev.scale_factor * cabs(s->w0 * s->w0 - s->wd * s->wd + 2.0 * I * s->a * s->wd);
+}
+
+int synth_init(synth *s, const synth_params *p)
+{
+    memset(s, 0, sizeof(*s));
+    s->p = *p;
+    set_plant(s);
+    s->rng[0] = 0x9e3779b97f4a7c15ull ^ p->seed;
+    s->rng[1] = 0xbf58476d1ce4e5b9ull + 0x94d049bb133111ebull * p->seed;
+    next64(s);
+    next64(s);
+    update_forcing(s);
+    /* amplitude scale for deciding when the transient is negligible */
+    s->scale_amp = s->forcing_per_rate * cabs(s->a_k[SYNTH_K]) * (EARTH + fabs(p->quad) + fabs(p->bias));
+    if (p->from_rest) {
+        double x, v;
+        steady(s, 0, &x, &v);
+        s->xh = -x;
+        s->vh = -v;
+        s->h_active = 1;
+    }
+    return 0;
+}
+
+/* keep α continuous across a change of the steady state */
+static void switch_steady(synth *s, void (*change)(synth *, double, double), double a1, double a2)
+{
+    double x0, v0, x1, v1;
+    steady(s, s->n, &x0, &v0);
+    change(s, a1, a2);
+    steady(s, s->n, &x1, &v1);
+    s->xh += x0 - x1;
+    s->vh += v0 - v1;
+    s->h_active = 1;
+}
+
+static void ch_beta(synth *s, double b, double unused)
+{
+    (void)unused;
+    s->beta = b;
+    update_forcing(s);
+}
+static void ch_att(synth *s, double r, double p)
+{
+    s->p.roll = r;
+    s->p.pitch = p;
+    update_forcing(s);
+}
+static void ch_sense(synth *s, double f0, double q)
+{
+    s->p.dev.sense_freq_hz = f0;
+    s->p.dev.sense_q = q;
+    set_plant(s);
+    update_forcing(s);
+}
+
+void synth_set_beta(synth *s, double beta) { switch_steady(s, ch_beta, beta, 0.0); }
+void synth_set_attitude(synth *s, double roll, double pitch) { switch_steady(s, ch_att, roll, pitch); }
+void synth_set_sense(synth *s, double f0, double q)
+{
+    /* a slow drift: the homogeneous part is kept as is (adiabatic) */
+    ch_sense(s, f0, q);
+}
+
+static void hom_rhs(const synth *s, double t, double x, double v, double *dx, double *dv)
+{
+    double k = s->w0 * s->w0 *
+               (1.0 + s->p.dev.pump_depth * sin(s->wm * t - s->p.dev.pump_phase_rad));
+    *dx = v;
+    *dv = -2.0 * s->a * v - k * x;
+}
+
+static void hom_advance(synth *s)
+{
+    double h = 1.0 / (s->p.dev.sample_rate_hz * SUBSTEPS);
+    double t0 = (double)s->n / s->p.dev.sample_rate_hz;
+    int i;
+    for (i = 0; i < SUBSTEPS; i++) {
+        double t = t0 + i * h, x = s->xh, v = s->vh;
+        double k1x, k1v, k2x, k2v, k3x, k3v, k4x, k4v;
+        hom_rhs(s, t, x, v, &k1x, &k1v);
+        hom_rhs(s, t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v, &k2x, &k2v);
+        hom_rhs(s, t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v, &k3x, &k3v);
+        hom_rhs(s, t + h, x + h * k3x, v + h * k3v, &k4x, &k4v);
+        s->xh = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        s->vh = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+    if (fabs(s->xh) + fabs(s->vh) / s->w0 < 1e-17 * s->scale_amp)
+        s->h_active = 0;
+}
+
+static double one(synth *s)
+{
+    double x, v, th, y;
+    steady(s, s->n, &x, &v);
+    y = x;
+    if (s->h_active)
+        y += s->xh;
+    {
+        double complex E = phasor(s->n, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz) *
+                           cexp(I * s->p.dev.drive_phase_rad);
+        y += creal((s->p.fb_re + I * s->p.fb_im) * E);
+    }
+    y += s->p.dc;
+    if (s->p.sigma > 0.0)
+        y += s->p.sigma * gauss(s);
+    (void)th;
+    if (s->h_active)
+        hom_advance(s);
+    s->n++;
+    return y;
+}
+
+void synth_generate(synth *s, double *out, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        out[i] = one(s);
+}
+
+void synth_generate_f32(synth *s, float *out, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        out[i] = (float)one(s);
+}
+
+double synth_crlb_heading(const synth_params *p, uint64_t n, int nfree)
+{
+    synth s;
+    double J[4][4] = {{0}}, dpsi, inv[4][4];
+    uint64_t i;
+    int r, c, k;
+    synth_params q = *p;
+    q.from_rest = 0;
+    q.sigma = 0;
+    synth_init(&s, &q);
+    /* dΦ̇y/dψ by central difference of the geometry (smooth, exact to 1e-10) */
+    dpsi = (synth_earth_rate_y(p->heading + 1e-6, 0, p->dev.latitude_rad, p->roll, p->pitch) -
+            synth_earth_rate_y(p->heading - 1e-6, 0, p->dev.latitude_rad, p->roll, p->pitch)) /
+           2e-6;
+    for (i = 0; i < n; i++) {
+        double complex E = phasor(i, p->dev.drive_freq_hz, p->dev.sample_rate_hz) *
+                           cexp(I * p->dev.drive_phase_rad);
+        double complex P = phasor(i, p->dev.pump_freq_hz, p->dev.sample_rate_hz);
+        double complex Pk = 1.0, Pinv = conj(P), sum = 0.0;
+        double g[4];
+        for (k = 0; k <= SYNTH_K; k++) {
+            sum += s.a_k[k + SYNTH_K] * Pk;
+            Pk *= P;
+        }
+        Pk = Pinv;
+        for (k = -1; k >= -SYNTH_K; k--) {
+            sum += s.a_k[k + SYNTH_K] * Pk;
+            Pk *= Pinv;
+        }
+        /* α per unit F̂·e^{−iφd}... : F̂_rate = −i·fpr·e^{iφd}, F̂_q = fpr·e^{iφd} */
+        {
+            double complex base =
+                phasor(i, p->dev.drive_freq_hz, p->dev.sample_rate_hz) * sum * s.forcing_per_rate *
+                cexp(I * p->dev.drive_phase_rad);
+            g[0] = creal(-I * base) * dpsi;
+            g[1] = creal(base);
+        }
+        g[2] = creal(E);
+        g[3] = creal(I * E);
+        for (r = 0; r < nfree; r++)
+            for (c = 0; c < nfree; c++)
+                J[r][c] += g[r] * g[c];
+    }
+    for (r = 0; r < nfree; r++)
+        for (c = 0; c < nfree; c++)
+            J[r][c] /= p->sigma * p->sigma;
+    /* invert by Gauss-Jordan */
+    for (r = 0; r < nfree; r++)
+        for (c = 0; c < nfree; c++)
+            inv[r][c] = r == c;
+    for (c = 0; c < nfree; c++) {
+        int piv = c;
+        for (r = c + 1; r < nfree; r++)
+            if (fabs(J[r][c]) > fabs(J[piv][c]))
+                piv = r;
+        for (k = 0; k < nfree; k++) {
+            double t = J[c][k];
+            J[c][k] = J[piv][k];
+            J[piv][k] = t;
+            t = inv[c][k];
+            inv[c][k] = inv[piv][k];
+            inv[piv][k] = t;
+        }
+        for (r = 0; r < nfree; r++) {
+            double f;
+            if (r == c)
+                continue;
+            f = J[r][c] / J[c][c];
+            for (k = 0; k < nfree; k++) {
+                J[r][k] -= f * J[c][k];
+                inv[r][k] -= f * inv[c][k];
+            }
+        }
+    }
+    return sqrt(inv[0][0] / J[0][0]);
+}
