@@ -29,6 +29,16 @@ add_test_setup('default', is_default : true,
          'ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_summary=1:detect_leaks=1'])
 
 subdir('lib')
-if get_option('tests')
-  subdir('tests')
+if meson.is_cross_build() or get_option('runtime_only')
+  # bare-metal / runtime-only builds: the runtime library and its target tests
+  subdir('tests/target')
+else
+  subdir('tools')
+  if get_option('tests')
+    subdir('tests')
+  endif
+  subdir('fuzz')
+  subdir('bindings')
+  subdir('abi')
+  subdir('docs')
 endif

@@ -66,3 +66,8 @@ pkg.generate(mmg_lib.get_shared_lib(), name : 'mmg',
   description : 'Parametrically excited MEMS gyrocompass runtime (true-north azimuth)',
   libraries_private : libm,
   version : meson.project_version())
+
+if not (meson.is_cross_build() or get_option('runtime_only'))
+  subdir('sim')  # sim_sources
+  subdir('cal')  # libmmg-cal from cal_sources + sim_sources
+endif

@@ -92,7 +92,7 @@ extern "C" {
 /** Required alignment, in bytes, of the memory given to mmg_create_in(). */
 #define MMG_ALIGNMENT 16
 /** Maximum number of distinct body angles β in one run (see mmg_set_position()). */
-#define MMG_MAX_POSITIONS 16
+#define MMG_MAX_POSITIONS 8
 /** @} */
 
 /** @name Estimation methods (mmg_config::method)
@@ -379,8 +379,8 @@ MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n);
  * Calling it with the current β and no data yet only restarts the settling.
  * @param[in,out] h               handle.
  * @param[in]     body_angle_rad  β, clockwise from above, rad; finite, |β| ≤ 1e3.
- * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE; #MMG_E_POSITIONS when a 17th
- *         distinct angle is requested.
+ * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE; #MMG_E_POSITIONS when a ninth
+ *         distinct position (angle and attitude) is requested.
  */
 MMG_API int mmg_set_position(mmg *h, double body_angle_rad);
 

@@ -40,7 +40,7 @@ MMG_API int mmg_get_azimuth(const mmg *h, mmg_azimuth *out)
     }
 
     pos = h->pos;
-    if (h->seg_started && mmg_segment_estimate(&h->lsq, h->chain.noise_kappa, &est) == 0) {
+    if (h->seg_started && mmg_segment_estimate(&h->lsq, &h->gains, h->chain.noise_kappa, &est) == 0) {
         have_est = 1;
         mmg_positions_add(&pos, h->beta, h->roll, h->pitch, est.rate, est.rate_var, est.n);
         a.rate_rad_s = est.rate;

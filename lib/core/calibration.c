@@ -71,16 +71,17 @@ MMG_API int mmg_load_calibration(mmg *h, const void *blob, size_t len)
      * library computes for it (a table for another model is refused) */
     for (i = 0; i < v.npoints; i++) {
         mmg_plant pi;
+        mmg_cplx u[4];
+        int q;
         rc = plant_at(&h->cfg, &v, mmg_table_point(&v, i, MMG_TP_T), &pi);
         if (rc != MMG_OK)
             return rc;
-        if (!close_c(pi.dc_r, mmg_table_point(&v, i, MMG_TP_DCR), mmg_table_point(&v, i, MMG_TP_DCR + 1)) ||
-            !close_c(pi.beat_r, mmg_table_point(&v, i, MMG_TP_BEATR),
-                     mmg_table_point(&v, i, MMG_TP_BEATR + 1)) ||
-            !close_c(pi.dc_q, mmg_table_point(&v, i, MMG_TP_DCQ), mmg_table_point(&v, i, MMG_TP_DCQ + 1)) ||
-            !close_c(pi.beat_q, mmg_table_point(&v, i, MMG_TP_BEATQ),
-                     mmg_table_point(&v, i, MMG_TP_BEATQ + 1)) ||
-            !(fabs(pi.floquet_max - mmg_table_point(&v, i, MMG_TP_FLOQ)) <= 1e-6))
+        mmg_plant_unit_response(&pi, u);
+        for (q = 0; q < 4; q++)
+            if (!close_c(u[q], mmg_table_point(&v, i, MMG_TP_DCR + 2 * q),
+                         mmg_table_point(&v, i, MMG_TP_DCR + 2 * q + 1)))
+                return MMG_E_CAL_FIELD;
+        if (!(fabs(pi.floquet_max - mmg_table_point(&v, i, MMG_TP_FLOQ)) <= 1e-6))
             return MMG_E_CAL_FIELD;
     }
     t_ref = mmg_table_get_f64(v.blob + 64);

@@ -45,16 +45,16 @@ static uint64_t outputs_for(double seconds, double fdec)
 void mmg__handle_set_plant(mmg *h, const mmg_plant *plant)
 {
     int j;
+    /* data already in the segment keep the gains they were taken with; the
+     * transient modes of a running segment stay as they started */
+    if (h->seg_started)
+        mmg_lsq_new_gains(&h->lsq, &h->gains);
     h->plant = *plant;
     h->gains.g_dc = plant->g_dc;
     h->gains.g_beat = plant->g_beat;
     for (j = 0; j < 2; j++)
         h->gstep[j] = j < plant->ntr ? mmg_cexp(mmg_cscale(plant->lambda[j], h->t_dec))
                                      : mmg_c(0.0, 0.0);
-    /* data already in the segment keep the gains they were taken with; the
-     * transient modes of a running segment stay as they started */
-    if (h->seg_started)
-        mmg_lsq_new_gains(&h->lsq, &h->gains);
 }
 
 static void stream_reset(mmg *h)

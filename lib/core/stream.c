@@ -60,7 +60,7 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
 
     if (b >= h->seg_first) {
         if (!h->seg_started) {
-            mmg_lsq_start(&h->lsq, h->cfg.method, h->plant.ntr, h->gstep, &h->gains);
+            mmg_lsq_start(&h->lsq, h->cfg.method, h->plant.ntr, h->gstep);
             h->seg_started = 1;
         }
         if (!tainted && b >= h->blank_until)
@@ -120,7 +120,7 @@ MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n)
 static void finish_segment(mmg *h)
 {
     mmg_seg_est est;
-    if (h->seg_started && mmg_segment_estimate(&h->lsq, h->chain.noise_kappa, &est) == 0)
+    if (h->seg_started && mmg_segment_estimate(&h->lsq, &h->gains, h->chain.noise_kappa, &est) == 0)
         mmg_positions_add(&h->pos, h->beta, h->roll, h->pitch, est.rate, est.rate_var, est.n);
     h->seg_started = 0;
     memset(&h->lsq, 0, sizeof(h->lsq));

@@ -10,10 +10,10 @@ static void piece_clear(mmg_lsq *s)
     s->pn = 0;
     s->fill = 0;
     memset(s->acc, 0, sizeof(s->acc));
+    memset(s->tacc, 0, sizeof(s->tacc));
 }
 
-void mmg_lsq_start(mmg_lsq *s, int method, int ntr, const mmg_cplx *gstep,
-                   const mmg_lsq_gains *gains)
+void mmg_lsq_start(mmg_lsq *s, int method, int ntr, const mmg_cplx *gstep)
 {
     int j;
     memset(s, 0, sizeof(*s));
@@ -24,7 +24,12 @@ void mmg_lsq_start(mmg_lsq *s, int method, int ntr, const mmg_cplx *gstep,
         s->g[j] = j < ntr ? mmg_c(1.0, 0.0) : mmg_c(0.0, 0.0);
         s->gstep[j] = j < ntr ? gstep[j] : mmg_c(0.0, 0.0);
     }
-    s->pg = *gains;
+}
+
+static inline void tacc2(double *a, mmg_cplx v)
+{
+    a[0] += v.re;
+    a[1] += v.im;
 }
 
 static inline void acc2(mmg_ksum *a, mmg_cplx v)
@@ -44,18 +49,19 @@ void mmg_lsq_add(mmg_lsq *s, mmg_cplx z, mmg_cplx e)
     acc2(a + MMG_LSQ_R2, mmg_cmul(e, z));
     a[MMG_LSQ_ZZ].in += mmg_cabs2(z);
     if (s->alive) {
+        double *t = s->tacc;
         int j;
         for (j = 0; j < 2; j++) {
             mmg_cplx g = s->g[j];
-            acc2(a + MMG_LSQ_T + 6 * j, g);
-            acc2(a + MMG_LSQ_T + 6 * j + 2, mmg_cmul(ec, g));
-            acc2(a + MMG_LSQ_T + 6 * j + 4, mmg_cmul(e, g));
+            tacc2(t + MMG_LSQ_T + 6 * j, g);
+            tacc2(t + MMG_LSQ_T + 6 * j + 2, mmg_cmul(ec, g));
+            tacc2(t + MMG_LSQ_T + 6 * j + 4, mmg_cmul(e, g));
         }
-        a[MMG_LSQ_G11].in += mmg_cabs2(s->g[0]);
-        a[MMG_LSQ_G22].in += mmg_cabs2(s->g[1]);
-        acc2(a + MMG_LSQ_G12, mmg_cmulc(s->g[1], s->g[0]));
-        acc2(a + MMG_LSQ_R3, mmg_cmulc(z, s->g[0]));
-        acc2(a + MMG_LSQ_R4, mmg_cmulc(z, s->g[1]));
+        t[MMG_LSQ_G11] += mmg_cabs2(s->g[0]);
+        t[MMG_LSQ_G22] += mmg_cabs2(s->g[1]);
+        tacc2(t + MMG_LSQ_G12, mmg_cmulc(s->g[1], s->g[0]));
+        tacc2(t + MMG_LSQ_R3, mmg_cmulc(z, s->g[0]));
+        tacc2(t + MMG_LSQ_R4, mmg_cmulc(z, s->g[1]));
     }
     s->pn++;
     if (++s->fill == MMG_KSUM_BLOCK) {
@@ -71,10 +77,13 @@ static mmg_cplx val2(const mmg_ksum *a, int idx)
     return mmg_c(mmg_ksum_value(&a[idx]), mmg_ksum_value(&a[idx + 1]));
 }
 
+static mmg_cplx tval2(const double *t, int idx) { return mmg_c(t[idx], t[idx + 1]); }
+
 /* Gram matrix G[m][m'] = Σ conj(φ_m) φ_m' and r[m] = Σ conj(φ_m) z of a piece. */
 static void piece_gram(const mmg_lsq *s, mmg_cplx G[NB][NB], mmg_cplx r[NB])
 {
     const mmg_ksum *a = s->acc;
+    const double *t = s->tacc;
     double n = (double)s->pn;
     int i, k;
     for (i = 0; i < NB; i++)
@@ -95,16 +104,16 @@ static void piece_gram(const mmg_lsq *s, mmg_cplx G[NB][NB], mmg_cplx r[NB])
     r[0] = val2(a, MMG_LSQ_R0);
     r[1] = val2(a, MMG_LSQ_R1);
     r[2] = val2(a, MMG_LSQ_R2);
-    r[3] = val2(a, MMG_LSQ_R3);
-    r[4] = val2(a, MMG_LSQ_R4);
+    r[3] = tval2(t, MMG_LSQ_R3);
+    r[4] = tval2(t, MMG_LSQ_R4);
     for (k = 0; k < 2; k++) {
         int c = 3 + k;
-        SETH(0, c, val2(a, MMG_LSQ_T + 6 * k));
-        SETH(1, c, val2(a, MMG_LSQ_T + 6 * k + 2));
-        SETH(2, c, val2(a, MMG_LSQ_T + 6 * k + 4));
-        SETH(c, c, mmg_c(mmg_ksum_value(&a[k == 0 ? MMG_LSQ_G11 : MMG_LSQ_G22]), 0.0));
+        SETH(0, c, tval2(t, MMG_LSQ_T + 6 * k));
+        SETH(1, c, tval2(t, MMG_LSQ_T + 6 * k + 2));
+        SETH(2, c, tval2(t, MMG_LSQ_T + 6 * k + 4));
+        SETH(c, c, mmg_c(t[k == 0 ? MMG_LSQ_G11 : MMG_LSQ_G22], 0.0));
     }
-    SETH(3, 4, val2(a, MMG_LSQ_G12));
+    SETH(3, 4, tval2(t, MMG_LSQ_G12));
 #undef SETH
 }
 
@@ -171,14 +180,13 @@ static void fold(const mmg_lsq *s, const mmg_lsq_gains *g, double *A, double *b,
     *zz += mmg_ksum_value(&s->acc[MMG_LSQ_ZZ]);
 }
 
-void mmg_lsq_new_gains(mmg_lsq *s, const mmg_lsq_gains *gains)
+void mmg_lsq_new_gains(mmg_lsq *s, const mmg_lsq_gains *old)
 {
-    fold(s, &s->pg, s->A, s->b, &s->zz);
+    fold(s, old, s->A, s->b, &s->zz);
     s->n += s->pn;
-    s->gsum_dc = mmg_cadd(s->gsum_dc, mmg_cscale(s->pg.g_dc, (double)s->pn));
-    s->gsum_beat = mmg_cadd(s->gsum_beat, mmg_cscale(s->pg.g_beat, (double)s->pn));
+    s->gsum_dc = mmg_cadd(s->gsum_dc, mmg_cscale(old->g_dc, (double)s->pn));
+    s->gsum_beat = mmg_cadd(s->gsum_beat, mmg_cscale(old->g_beat, (double)s->pn));
     piece_clear(s);
-    s->pg = *gains;
 }
 
 /* Cholesky of an equilibrated SPD matrix; -1 if a pivot < tol. */
@@ -217,7 +225,7 @@ static void chol_solve(const double *L, int p, double *x)
     }
 }
 
-int mmg_lsq_solve(const mmg_lsq *s, double kappa, mmg_lsq_fit *out)
+int mmg_lsq_solve(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa, mmg_lsq_fit *out)
 {
     double A[MMG_LSQ_PMAX * (MMG_LSQ_PMAX + 1) / 2], b[MMG_LSQ_PMAX], zz;
     double M[MMG_LSQ_PMAX * MMG_LSQ_PMAX], sc[MMG_LSQ_PMAX], x[MMG_LSQ_PMAX];
@@ -230,13 +238,13 @@ int mmg_lsq_solve(const mmg_lsq *s, double kappa, mmg_lsq_fit *out)
     memcpy(A, s->A, sizeof(A));
     memcpy(b, s->b, sizeof(b));
     zz = s->zz;
-    fold(s, &s->pg, A, b, &zz);
+    fold(s, current, A, b, &zz);
     out->n = s->n + s->pn;
     n = (double)out->n;
     if (n > 0.0) {
-        out->g_dc = mmg_cscale(mmg_cadd(s->gsum_dc, mmg_cscale(s->pg.g_dc, (double)s->pn)), 1.0 / n);
+        out->g_dc = mmg_cscale(mmg_cadd(s->gsum_dc, mmg_cscale(current->g_dc, (double)s->pn)), 1.0 / n);
         out->g_beat =
-            mmg_cscale(mmg_cadd(s->gsum_beat, mmg_cscale(s->pg.g_beat, (double)s->pn)), 1.0 / n);
+            mmg_cscale(mmg_cadd(s->gsum_beat, mmg_cscale(current->g_beat, (double)s->pn)), 1.0 / n);
     }
     if (kappa < 1.0)
         kappa = 1.0;

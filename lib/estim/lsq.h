@@ -21,6 +21,7 @@
 #include "common/cplx.h"
 #include "estim/ksum.h"
 
+/* Sums that run for the whole segment (two-level compensated). */
 enum {
     MMG_LSQ_E1 = 0,  /* Σ e        (re, im) */
     MMG_LSQ_E2 = 2,  /* Σ e²       */
@@ -28,13 +29,19 @@ enum {
     MMG_LSQ_R1 = 6,  /* Σ conj(e) z */
     MMG_LSQ_R2 = 8,  /* Σ e z      */
     MMG_LSQ_ZZ = 10, /* Σ |z|²     */
-    MMG_LSQ_T = 11,  /* per mode j: Σ g, Σ conj(e) g, Σ e g at 11 + 6j + 2k */
-    MMG_LSQ_G11 = 23,
-    MMG_LSQ_G22 = 24,
-    MMG_LSQ_G12 = 25, /* Σ conj(g1) g2 */
-    MMG_LSQ_R3 = 27,  /* Σ conj(g1) z */
-    MMG_LSQ_R4 = 29,  /* Σ conj(g2) z */
-    MMG_LSQ_NACC = 31
+    MMG_LSQ_NACC = 11
+};
+
+/* Sums involving the transient regressors: they stop changing once the
+ * modes have decayed (seconds to minutes), so plain doubles suffice. */
+enum {
+    MMG_LSQ_T = 0,    /* per mode j: Σ g, Σ conj(e) g, Σ e g at 6j + 2k */
+    MMG_LSQ_G11 = 12,
+    MMG_LSQ_G22 = 13,
+    MMG_LSQ_G12 = 14, /* Σ conj(g1) g2 */
+    MMG_LSQ_R3 = 16,  /* Σ conj(g1) z */
+    MMG_LSQ_R4 = 18,  /* Σ conj(g2) z */
+    MMG_LSQ_NTR = 20
 };
 
 #define MMG_LSQ_PMAX 10 /* real parameters */
@@ -51,11 +58,11 @@ typedef struct mmg_lsq {
     int ntr;                 /* transient regressors (0..2) */
     int alive;               /* transient regressors not yet negligible */
     mmg_cplx g[2], gstep[2];
-    /* open piece */
+    /* open piece (its gains are the caller's current ones) */
     uint64_t pn;
     unsigned fill;
     mmg_ksum acc[MMG_LSQ_NACC];
-    mmg_lsq_gains pg;
+    double tacc[MMG_LSQ_NTR];
     /* folded pieces: packed upper triangle of A (row-major), b, Σ|z|² */
     double A[MMG_LSQ_PMAX * (MMG_LSQ_PMAX + 1) / 2];
     double b[MMG_LSQ_PMAX];
@@ -84,11 +91,11 @@ enum {
 };
 
 /* Start an empty fit; gstep[j] = e^{Λ_j·T_dec}. */
-void mmg_lsq_start(mmg_lsq *s, int method, int ntr, const mmg_cplx *gstep,
-                   const mmg_lsq_gains *gains);
+void mmg_lsq_start(mmg_lsq *s, int method, int ntr, const mmg_cplx *gstep);
 
-/* Close the open piece and open a new one with other gains. */
-void mmg_lsq_new_gains(mmg_lsq *s, const mmg_lsq_gains *gains);
+/* Close the open piece, which was taken with gains `old`; the next one
+ * uses whatever gains are passed to the next call. */
+void mmg_lsq_new_gains(mmg_lsq *s, const mmg_lsq_gains *old);
 
 /* Add one output z at beat phasor e = e^{iΔt}. */
 void mmg_lsq_add(mmg_lsq *s, mmg_cplx z, mmg_cplx e);
@@ -110,8 +117,8 @@ static inline void mmg_lsq_tick(mmg_lsq *s)
 }
 
 /* Solve. kappa is the chain's noise factor S_y(0)/σ_y² (coloured
- * residuals); returns 0, or -1 when there is not enough data or the
- * regressors are still collinear. */
-int mmg_lsq_solve(const mmg_lsq *s, double kappa, mmg_lsq_fit *out);
+ * residuals); `current` are the gains of the open piece. Returns 0, or -1
+ * when there is not enough data or the regressors are still collinear. */
+int mmg_lsq_solve(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa, mmg_lsq_fit *out);
 
 #endif

@@ -12,14 +12,15 @@
  * noise-free stream is not mistaken for a model error. */
 #define MISMATCH_FLOOR 1e-6
 
-int mmg_segment_estimate(const mmg_lsq *s, double kappa, mmg_seg_est *out)
+int mmg_segment_estimate(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa,
+                         mmg_seg_est *out)
 {
     mmg_lsq_fit f;
     mmg_cplx w;
     double a, b, c, det;
 
     memset(out, 0, sizeof(*out));
-    if (mmg_lsq_solve(s, kappa, &f) != 0)
+    if (mmg_lsq_solve(s, current, kappa, &f) != 0)
         return -1;
     out->n = f.n;
     out->quad = f.theta[MMG_LSQ_Q];

@@ -19,6 +19,7 @@ typedef struct mmg_seg_est {
 } mmg_seg_est;
 
 /* Returns 0, or -1 if the segment cannot be solved yet. */
-int mmg_segment_estimate(const mmg_lsq *s, double kappa, mmg_seg_est *out);
+int mmg_segment_estimate(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa,
+                         mmg_seg_est *out);
 
 #endif

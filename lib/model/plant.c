@@ -32,13 +32,10 @@ int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *o
     a0 = mmg_hill_coef(&hill, 0);
     am1 = mmg_hill_coef(&hill, -1);
     rot = mmg_cexpi(-2.0 * phi_d);
-    /* F_r = 1 is F̂ = −i e^{iφd}; F_q = 1 is F̂ = e^{iφd}; z = (A0 + conj(A−1) e^{iΔt}) e^{−iφd} */
-    out->dc_q = a0;
-    out->beat_q = mmg_cmul(mmg_cconj(am1), rot);
-    out->dc_r = mmg_cmul(mmg_c(0.0, -1.0), a0);
-    out->beat_r = mmg_cmul(mmg_c(0.0, 1.0), out->beat_q);
-    out->g_dc = mmg_cscale(out->dc_q, out->forcing_per_rate);
-    out->g_beat = mmg_cscale(out->beat_q, out->forcing_per_rate);
+    /* F_q = 1 is F̂ = e^{iφd}; z = (A0 + conj(A−1) e^{iΔt}) e^{−iφd}; DC is
+     * linear in F_q − iF_r, the beat linear in F_q + iF_r */
+    out->g_dc = mmg_cscale(a0, out->forcing_per_rate);
+    out->g_beat = mmg_cscale(mmg_cmul(mmg_cconj(am1), rot), out->forcing_per_rate);
 
     /* Homogeneous modes: α_h = e^{νt}·q(t), q anti-periodic over T_p when
      * −μ = e^{νT_p} is near the positive real axis; demodulated at Ω such a
@@ -60,4 +57,13 @@ int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *o
     if (out->ntr == 0)
         out->slow_rate = p->a;
     return 0;
+}
+
+void mmg_plant_unit_response(const mmg_plant *pl, mmg_cplx resp[4])
+{
+    double k = 1.0 / pl->forcing_per_rate;
+    resp[2] = mmg_cscale(pl->g_dc, k);                          /* D, F_q = 1 */
+    resp[3] = mmg_cscale(pl->g_beat, k);                        /* B, F_q = 1 */
+    resp[0] = mmg_cmul(mmg_c(0.0, -1.0), resp[2]);              /* D, F_r = 1: F_q − iF_r = −i */
+    resp[1] = mmg_cmul(mmg_c(0.0, 1.0), resp[3]);               /* B, F_r = 1: F_q + iF_r = +i */
 }

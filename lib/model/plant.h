@@ -12,9 +12,6 @@ typedef struct mmg_plant {
     double phi_d;          /* drive phase, rad */
     double scale;          /* scale_factor, output units per rad/s (unpumped) */
     double forcing_per_rate; /* S·|ω0² − Ω² + 2iaΩ|: output units/s² per rad/s */
-    /* demodulated z = D + B e^{iΔt} per unit forcing (output units/s²) */
-    mmg_cplx dc_r, beat_r;  /* F_r = 1 */
-    mmg_cplx dc_q, beat_q;  /* F_q = 1 */
     /* in rate units: DC = b_f + g_dc·(q − iΦ̇y), beat = g_beat·(q + iΦ̇y) */
     mmg_cplx g_dc, g_beat;
     int harmonics;          /* K used by Hill's method */
@@ -27,5 +24,9 @@ typedef struct mmg_plant {
 
 /* Returns 0; -1 if Hill's system is singular; -2 if unstable (|μ| >= 1). */
 int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out);
+
+/* Demodulated z = D + B e^{iΔt} per unit forcing (output units/s²):
+ * resp = {D, B} for F_r = 1, then {D, B} for F_q = 1. */
+void mmg_plant_unit_response(const mmg_plant *pl, mmg_cplx resp[4]);
 
 #endif

@@ -1,0 +1,2 @@
+# Time-domain simulator sources (part of libmmg-cal).
+sim_sources = files()
