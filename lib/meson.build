@@ -33,6 +33,12 @@ mmg_link_args = []
 if cc.has_multi_link_arguments(vflag)
   mmg_link_args += vflag
 endif
+if host_machine.system() == 'none'
+  # bare metal (cross/cortex-m*.ini): the toolchain's specs add crt0, which
+  # needs main(), to every link; the .so is meaningless there but keeps
+  # both_libraries' targets, and firmware links libmmg.a
+  mmg_link_args += '-nostartfiles'
+endif
 
 mmg_internal = static_library('mmg_internal', runtime_sources,
   include_directories : [inc, libinc],

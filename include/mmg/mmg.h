@@ -393,7 +393,8 @@ MMG_API int mmg_set_position(mmg *h, double body_angle_rad);
  * @param[in,out] h          handle.
  * @param[in]     roll_rad   roll φ, rad; finite, |φ| < π/2.
  * @param[in]     pitch_rad  pitch θ, rad; finite, |θ| < π/2.
- * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE.
+ * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE; #MMG_E_POSITIONS if the new
+ *         attitude would make a ninth distinct position.
  */
 MMG_API int mmg_set_attitude(mmg *h, double roll_rad, double pitch_rad);
 

@@ -85,18 +85,37 @@ typedef struct mmg_sim_params {
     double bias_rad_s;
     /** PRNG seed (any value; 0 allowed). */
     uint64_t seed;
-    /** Eq. (4)/(3): quality factor of the drive mode, a_γ = Ω/(2 Q_γ); > 0. Default 1000. */
+    /** Eq. (4)/(3): quality factor of the drive mode, a_γ = Ω/(2 Q_γ); > 0. Default 1000.
+     *  The drive is simulated underdamped and at resonance (k_γ = C·Ω²), so finite, in (0.5, 1e9]. */
     double drive_q;
-    /** Eq. (3): principal moments of inertia A, B, C (kg·m², any consistent unit), > 0. */
+    /** Eq. (3): principal moments of inertia A, B, C (kg·m², any consistent unit), > 0.
+     *  A about the α axis (body X_b, input axis Y_b), B about the β axis (body Y_b, input axis X_b),
+     *  C about the drive axis (body Z_b). A rigid body's moments obey the triangle inequalities
+     *  (each ≤ the sum of the other two), and A + C > B (else the α axis has no Coriolis gain). */
     double inertia[3];
-    /** Eq. (3): base angular rate (Φ̇x, Φ̇y, Φ̇z) in body axes, rad/s, added to the Earth rate. */
+    /** Eq. (3): base angular rate (Φ̇x, Φ̇y, Φ̇z) in body axes, rad/s, added to the Earth rate;
+     *  finite, |·| ≤ 1e4. Eq. (7)/(4) use its y component only (it adds to Φ̇y). */
     double base_rate[3];
-    /** Eq. (3): its time derivative, rad/s², held constant between calls. */
+    /** Eq. (3): its time derivative, rad/s², held constant between calls (the base rate ramps
+     *  from base_rate at the mmg_sim_create() / mmg_sim_update() that set it); finite, |·| ≤ 1e6.
+     *  Eq. (7)/(4) require the y component to be 0 and ignore the others. */
     double base_rate_dot[3];
+    /** Eq. (3): natural frequency of the β axis, Hz; 0 (default) = device.sense_freq_hz,
+     *  otherwise within 0.5 … 1.5 × device.drive_freq_hz. */
+    double beta_freq_hz;
+    /** Eq. (3): quality factor of the β axis; 0 (default) = device.sense_q, otherwise in [1, 1e9]. */
+    double beta_q;
+    /** Eq. (3): pump depth of the β axis as a multiple of device.pump_depth (same pump frequency and
+     *  phase); finite, ≥ 0; default 1. The β axis must stay below its own parametric threshold. */
+    double beta_pump_ratio;
+    /** Eq. (3): physical drive amplitude γ0, rad; finite, in (0, 1]; default 0.01. It only sets the
+     *  pickoff gain (output units per rad of α) through K = (A + C − B)·γ0·Ω/A, which the base
+     *  angular-acceleration and centrifugal torques need (all other terms scale with scale_factor). */
+    double drive_amplitude_rad;
 } mmg_sim_params;
 
 /**
- * @brief Current truth of a simulator (see mmg_sim_truth()).
+ * @brief Current truth of a simulator (see mmg_sim_get_truth()).
  */
 typedef struct mmg_sim_truth {
     /** sizeof(mmg_sim_truth) as the caller knows it. */
@@ -111,14 +130,25 @@ typedef struct mmg_sim_truth {
     double heading_rad;
     /** Turntable angle β, rad. */
     double beta_rad;
-    /** α at the last generated sample, output units (no noise, feedthrough or offset). */
+    /** α at the last generated sample, output units (no noise, feedthrough or offset);
+     *  before the first sample, α at t = 0. */
     double alpha;
+    /** Drive angle γ/γ0 at the last generated sample (before the first: at t = 0); for eq. (7),
+     *  where the drive is not simulated, its steady state cos(Ωt + φ_d). */
+    double drive;
+    /** Eq. (3): β-axis deflection at the last generated sample, output units (the α pickoff
+     *  gain applied to β); 0 for eq. (7)/(4). */
+    double beta_axis;
+    /** Total angular rate of the body in body axes now (Earth rate + base rate, ramps
+     *  included, bias not included), rad/s. */
+    double body_rate[3];
 } mmg_sim_truth;
 
 /**
  * @brief Fill with defaults: the runtime default profile, plant eq. (7),
  *        start at rest, heading 0, no noise and no error terms, seed 1,
- *        drive Q 1000, inertias (1, 1, 1).
+ *        drive Q 1000, inertias (1, 1, 1), no base motion, β axis equal to the
+ *        α axis (beta_freq_hz = beta_q = 0, beta_pump_ratio = 1), γ0 = 0.01 rad.
  * @param[out] p  parameters; struct_size is set.
  * @return #MMG_OK or #MMG_E_NULL.
  */
@@ -129,7 +159,10 @@ MMG_API int mmg_sim_params_init(mmg_sim_params *p);
  * @param[in]  p    parameters (copied).
  * @param[out] out  receives the simulator; NULL on failure.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_RANGE for an invalid
- *         simulation field; the mmg_config_check() codes for the device.
+ *         simulation field; the mmg_config_check() codes for the device (its method,
+ *         filter and ring fields are not checked); #MMG_E_THRESHOLD also for an unstable
+ *         β axis (eq. (3)); #MMG_E_NOMEM; #MMG_E_NUMERIC if the exact propagator cannot
+ *         be tabulated (extreme pump depth at a low sample rate).
  */
 MMG_API int mmg_sim_create(const mmg_sim_params *p, mmg_sim **out);
 
@@ -177,8 +210,11 @@ MMG_API int mmg_sim_set_orientation(mmg_sim *s, double heading_rad, double beta_
  *        frequency must not change.
  * @param[in,out] s  simulator.
  * @param[in]     p  new parameters.
+ * The plant, sample rate and drive frequency must equal the simulator's
+ * (else #MMG_E_RANGE); seed and start_at_rest are ignored (the random
+ * streams continue). On any error the simulator is unchanged.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_RANGE;
- *         mmg_config_check() codes.
+ *         mmg_config_check() codes; #MMG_E_NUMERIC as for mmg_sim_create().
  */
 MMG_API int mmg_sim_update(mmg_sim *s, const mmg_sim_params *p);
 
@@ -188,7 +224,7 @@ MMG_API int mmg_sim_update(mmg_sim *s, const mmg_sim_params *p);
  * @param[out] out  filled; the caller sets out->struct_size.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE.
  */
-MMG_API int mmg_sim_truth(const mmg_sim *s, mmg_sim_truth *out);
+MMG_API int mmg_sim_get_truth(const mmg_sim *s, mmg_sim_truth *out);
 
 #ifdef __cplusplus
 }

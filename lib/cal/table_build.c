@@ -193,6 +193,20 @@ MMG_API int mmg_cal_table_check(const void *blob, size_t len, mmg_cal_table_info
     rc = mmg_table_parse(blob, len, &v);
     if (rc != MMG_OK)
         return rc;
+    {
+        /* the same per-point checks as mmg_load_calibration, for the
+         * configuration the table says it was built for */
+        mmg_config c;
+        mmg_config_init(&c);
+        c.sample_rate_hz = v.built_for.sample_rate_hz;
+        c.drive_freq_hz = v.built_for.drive_freq_hz;
+        c.drive_phase_rad = v.built_for.drive_phase_rad;
+        c.pump_freq_hz = v.built_for.pump_freq_hz;
+        c.method = MMG_METHOD_CENTER; /* allows pump depth 0 at a point */
+        rc = mmg__table_validate_points(&c, &v);
+        if (rc != MMG_OK)
+            return rc;
+    }
     if (info) {
         info->version = MMG_TABLE_VERSION;
         info->points = v.npoints;

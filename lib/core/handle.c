@@ -79,6 +79,8 @@ static void stream_reset(mmg *h)
     h->ring_head = 0;
     h->ring_count = 0;
     h->ring_dropped = 0;
+    h->t_anchored = 0; /* the drift rate restarts with the clock */
+    h->tdot = 0.0;
 }
 
 /* Build a handle in mem (already checked for size and alignment) from a
@@ -118,6 +120,13 @@ static void build(void *mem, const mmg_config *full, const mmg_chain *ch, const 
     h->settle_start = outputs_for(fmax(ch->t_filter, 3.0 / pl->slow_rate), ch->fdec);
     h->settle_position = outputs_for(full->position_settle_s + ch->t_filter, ch->fdec);
     h->blank_len = outputs_for(ch->t_filter, ch->fdec);
+    /* Lost samples are bridged by a linear stand-in; over 5 ms its error on
+     * the slowly varying z is ~(2π·Δ·5 ms)²/2 (1e-4 of the beat term at
+     * 0.5 Hz) and it stays out of the regression, so the IIR's memory of it
+     * is negligible. Longer gaps are blanked for a filter settling time. */
+    h->short_gap = outputs_for(0.005, ch->fdec);
+    if (h->short_gap < 3)
+        h->short_gap = 3;
 
     h->ring = full->output_ring > 0 ? (mmg_output *)((unsigned char *)mem + ring_off) : NULL;
     h->ring_cap = (uint32_t)full->output_ring;

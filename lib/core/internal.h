@@ -35,6 +35,7 @@ struct mmg {
     uint64_t settle_start;    /* outputs skipped after create/reset */
     uint64_t settle_position; /* outputs skipped after mmg_set_position() */
     uint64_t blank_len;       /* outputs excluded after a long gap of lost samples */
+    uint64_t short_gap;       /* longest gap (outputs) bridged without blanking */
     mmg_u128 inc_drive, beat_step, beat_first;
 
     /* stream state (cleared by reset) */
@@ -63,6 +64,9 @@ struct mmg {
     /* calibration */
     mmg_table_view table;     /* valid when table.loaded */
     double temperature;
+    double tdot;              /* temperature rate estimate, °C/s (drift correction) */
+    double t_anchor_c, t_anchor_s; /* last temperature and sample time the rate was taken from */
+    int t_anchored;
 };
 
 /* Copy a caller's config (any accepted struct_size) into a full struct.
@@ -75,6 +79,11 @@ int mmg__config_validate(const mmg_config *c, mmg_chain *chain, mmg_plant *plant
 
 /* Sense parameters of a config in rad/s units. */
 void mmg__config_sense(const mmg_config *c, mmg_sense *p);
+
+/* Every grid point of a parsed table is stable and carries the responses
+ * this library computes for it under config c (drive/pump/rates).
+ * Returns MMG_OK, MMG_E_CAL_FIELD or MMG_E_THRESHOLD. */
+int mmg__table_validate_points(const mmg_config *c, const mmg_table_view *v);
 
 /* Recompute the estimator context after the plant changed. */
 void mmg__handle_set_plant(mmg *h, const mmg_plant *plant);

@@ -7,7 +7,6 @@
 #include "dsp/nco.h"
 
 #define BEAT_REANCHOR 64 /* outputs between exact beat-phasor recomputations */
-#define SHORT_GAP 3      /* lost outputs bridged by extrapolation without blanking */
 
 static void ring_push(mmg *h, mmg_cplx z, uint64_t b)
 {
@@ -43,13 +42,13 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
         /* the output's window lost samples: a smooth stand-in keeps the IIR
          * near the signal (linear extrapolation, then hold), and the
          * estimator skips it */
-        if (h->gap < SHORT_GAP)
+        if ((uint64_t)h->gap < h->short_gap)
             y = mmg_csub(mmg_cscale(h->yhist[0], 2.0), h->yhist[1]);
         else
             y = h->yhist[0];
         h->gap++;
     } else {
-        if (h->gap > SHORT_GAP)
+        if ((uint64_t)h->gap > h->short_gap)
             h->blank_until = b + h->blank_len; /* the IIR still remembers the stand-ins */
         h->gap = 0;
     }
@@ -132,7 +131,9 @@ MMG_API int mmg_set_position(mmg *h, double body_angle_rad)
         return MMG_E_NULL;
     if (!isfinite(body_angle_rad) || fabs(body_angle_rad) > 1e3)
         return MMG_E_RANGE;
-    if (mmg_positions_full_for(&h->pos, body_angle_rad, h->roll, h->pitch))
+    /* the segment now ending and the new position must both find a record */
+    if (!mmg_positions_room_for(&h->pos, body_angle_rad, h->roll, h->pitch, h->seg_started, h->beta,
+                                h->roll, h->pitch))
         return MMG_E_POSITIONS;
     finish_segment(h);
     h->beta = body_angle_rad;
@@ -149,6 +150,9 @@ MMG_API int mmg_set_attitude(mmg *h, double roll_rad, double pitch_rad)
     if (!isfinite(roll_rad) || !isfinite(pitch_rad) || !(fabs(roll_rad) < lim) ||
         !(fabs(pitch_rad) < lim))
         return MMG_E_RANGE;
+    /* the current segment's data take this attitude: keep room for its record */
+    if (!mmg_positions_room_for(&h->pos, h->beta, roll_rad, pitch_rad, 0, 0.0, 0.0, 0.0))
+        return MMG_E_POSITIONS;
     h->roll = roll_rad;
     h->pitch = pitch_rad;
     return MMG_OK;

@@ -3,7 +3,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "estim/herm.h"
 #include "model/geometry.h"
 
 #define TWO_PI 6.283185307179586476925286766559
@@ -41,9 +40,16 @@ int mmg_positions_find(const mmg_positions *p, double beta, double roll, double 
     return -1;
 }
 
-int mmg_positions_full_for(const mmg_positions *p, double beta, double roll, double pitch)
+int mmg_positions_room_for(const mmg_positions *p, double b1, double r1, double p1, int have2,
+                           double b2, double r2, double p2)
 {
-    return mmg_positions_find(p, beta, roll, pitch) < 0 && p->count >= MMG_MAX_POSITIONS;
+    int need = mmg_positions_find(p, b1, r1, p1) < 0 ? 1 : 0;
+    if (have2 && mmg_positions_find(p, b2, r2, p2) < 0) {
+        int same = same_beta(b1, b2) && fabs(r1 - r2) < ATT_TOL && fabs(p1 - p2) < ATT_TOL;
+        if (!(need && same))
+            need++;
+    }
+    return p->count + need <= MMG_MAX_POSITIONS;
 }
 
 int mmg_positions_add(mmg_positions *p, double beta, double roll, double pitch, double rate,
@@ -105,17 +111,58 @@ static void sigma_from_cov(double u, double v, double cuu, double cuv, double cv
     *sig = var > 0.0 ? sqrt(var) : 0.0;
 }
 
+/* Cholesky of a small SPD matrix in place, WITHOUT equilibration: the
+ * columns c, s, 1 share one scale (|c|, |s| <= 1), and a direction the
+ * positions do not excite must show as a small pivot relative to the
+ * largest diagonal (per-column scaling would blow a 1e-16 column up to a
+ * unit one). Returns -1 if a pivot is below tol·max diagonal. */
+static int chol_plain(double *M, int p, double tol)
+{
+    double big = 0.0;
+    int i, j, k;
+    for (i = 0; i < p; i++)
+        if (M[i * p + i] > big)
+            big = M[i * p + i];
+    if (!(big > 0.0))
+        return -1;
+    for (i = 0; i < p; i++)
+        for (j = 0; j <= i; j++) {
+            double v = M[i * p + j];
+            for (k = 0; k < j; k++)
+                v -= M[i * p + k] * M[j * p + k];
+            if (i == j) {
+                if (!(v > tol * big))
+                    return -1;
+                M[i * p + i] = sqrt(v);
+            } else {
+                M[i * p + j] = v / M[j * p + j];
+            }
+        }
+    return 0;
+}
+
+static void chol_plain_solve(const double *L, int p, double *x)
+{
+    int i, k;
+    for (i = 0; i < p; i++) {
+        for (k = 0; k < i; k++)
+            x[i] -= L[i * p + k] * x[k];
+        x[i] /= L[i * p + i];
+    }
+    for (i = p - 1; i >= 0; i--) {
+        for (k = i + 1; k < p; k++)
+            x[i] -= L[k * p + i] * x[k];
+        x[i] /= L[i * p + i];
+    }
+}
+
 /* Weighted LS on columns {c, s[, 1]}; returns 0 and fills out, or -1 if
- * ill-conditioned. */
+ * the positions leave a direction undetermined (relative pivot < 1e-6,
+ * i.e. less than 1e-3 of the best-determined direction's leverage). */
 static int linear_fit(const row *rows, int n, int with_bias, mmg_pos_fit *out)
 {
-    mmg_cplx G[9], L[9], b[3], x[3], col[3], unit[3];
-    double scale[3], cov[3][3];
+    double M[9] = {0}, b[3] = {0}, x[3], cov[3][3];
     int p = with_bias ? 3 : 2, i, j, k;
-    for (i = 0; i < 9; i++)
-        G[i] = mmg_c(0.0, 0.0);
-    for (i = 0; i < 3; i++)
-        b[i] = mmg_c(0.0, 0.0);
     for (k = 0; k < n; k++) {
         double f[3];
         f[0] = rows[k].c;
@@ -123,27 +170,30 @@ static int linear_fit(const row *rows, int n, int with_bias, mmg_pos_fit *out)
         f[2] = 1.0;
         for (i = 0; i < p; i++) {
             for (j = 0; j < p; j++)
-                G[i * p + j].re += rows[k].w * f[i] * f[j];
-            b[i].re += rows[k].w * f[i] * rows[k].R;
+                M[i * p + j] += rows[k].w * f[i] * f[j];
+            b[i] += rows[k].w * f[i] * rows[k].R;
         }
     }
-    if (mmg_herm_factor(G, p, 1e-8, L, scale) != 0)
+    if (chol_plain(M, p, 1e-6) != 0)
         return -1;
-    mmg_herm_solve(L, scale, p, b, x);
+    for (i = 0; i < p; i++)
+        x[i] = b[i];
+    chol_plain_solve(M, p, x);
     for (k = 0; k < p; k++) {
+        double col[3];
         for (i = 0; i < p; i++)
-            unit[i] = mmg_c(i == k ? 1.0 : 0.0, 0.0);
-        mmg_herm_solve(L, scale, p, unit, col);
+            col[i] = i == k ? 1.0 : 0.0;
+        chol_plain_solve(M, p, col);
         for (i = 0; i < p; i++)
-            cov[i][k] = col[i].re;
+            cov[i][k] = col[i];
     }
-    if (!(x[0].re * x[0].re + x[1].re * x[1].re > 0.0))
+    if (!(x[0] * x[0] + x[1] * x[1] > 0.0))
         return -1;
-    out->psi = wrap_2pi(atan2(x[1].re, x[0].re));
+    out->psi = wrap_2pi(atan2(x[1], x[0]));
     out->psi_alt = out->psi;
-    sigma_from_cov(x[0].re, x[1].re, cov[0][0], cov[0][1], cov[1][1], &out->sigma);
+    sigma_from_cov(x[0], x[1], cov[0][0], cov[0][1], cov[1][1], &out->sigma);
     if (with_bias) {
-        out->bias = x[2].re;
+        out->bias = x[2];
         out->bias_sigma = sqrt(cov[2][2] > 0.0 ? cov[2][2] : 0.0);
         out->flags |= MMG_FLAG_BIAS_ESTIMATED;
     }

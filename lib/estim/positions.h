@@ -40,8 +40,11 @@ void mmg_positions_clear(mmg_positions *p);
 /* Index of the record for (beta, roll, pitch), or -1. */
 int mmg_positions_find(const mmg_positions *p, double beta, double roll, double pitch);
 
-/* Would adding beta need a new distinct angle beyond MMG_MAX_POSITIONS? */
-int mmg_positions_full_for(const mmg_positions *p, double beta, double roll, double pitch);
+/* Records the keys (b1, r1, p1) and, if have2, (b2, r2, p2) would need
+ * beyond the existing ones: can they both be added within
+ * MMG_MAX_POSITIONS? */
+int mmg_positions_room_for(const mmg_positions *p, double b1, double r1, double p1, int have2,
+                           double b2, double r2, double p2);
 
 /* Merge one segment's rate estimate. Returns 0, or -1 when full. */
 int mmg_positions_add(mmg_positions *p, double beta, double roll, double pitch, double rate,

@@ -48,6 +48,8 @@ int mmg_segment_estimate(const mmg_lsq *s, const mmg_lsq_gains *current, double 
     if (det > 0.0) {
         double x = out->mirror.re, y = out->mirror.im;
         out->mismatch_chi2 = (c * x * x - 2.0 * b * x * y + a * y * y) / det;
+    } else if (mmg_cabs2(out->mirror) > 0.0) {
+        out->mismatch_chi2 = HUGE_VAL; /* noise-free: any mirror term is significant */
     }
     {
         double scale = mmg_cabs(out->dc) + mmg_cabs(out->beat);

@@ -30,6 +30,16 @@ typedef struct mmg_hill {
  * harmonics do not fall below the tolerance within MMG_HILL_KMAX. */
 int mmg_hill_solve(const mmg_sense *p, mmg_hill *out);
 
+/* Solve H·A = b for a general right-hand side b[k + K], k = -K..K, with the
+ * same elimination order (outside in, 2x2 centre). Returns 0 or -1. */
+int mmg_hill_solve_rhs(const mmg_sense *p, int K, const mmg_cplx *b, mmg_cplx *A);
+
+/* First-order correction for slowly drifting parameters: with
+ * α = Re Σ A_k(t) e^{i w_k t} and A_k varying slowly, the α'' and α' terms
+ * add D_k·Ȧ_k, D_k = 2i w_k + 2a, so A = A0(p(t)) + A1 with
+ * H·A1 = −D·dA0/dt (second derivatives neglected). dA[k + K] = dA0/dt. */
+int mmg_hill_drift_correction(const mmg_sense *p, int K, const mmg_cplx *dA, mmg_cplx *A1);
+
 /* A_k of a solution (0 outside the kept range). */
 mmg_cplx mmg_hill_coef(const mmg_hill *h, int k);
 

@@ -2,6 +2,11 @@
 
 #include <math.h>
 
+double mmg_plant_forcing(const mmg_sense *p, double scale)
+{
+    return scale * mmg_cabs(mmg_c(p->w0 * p->w0 - p->wd * p->wd, 2.0 * p->a * p->wd));
+}
+
 int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out)
 {
     mmg_hill hill;
@@ -14,10 +19,7 @@ int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *o
     out->p = *p;
     out->phi_d = phi_d;
     out->scale = scale;
-    out->forcing_per_rate =
-        fabs(scale) * mmg_cabs(mmg_c(p->w0 * p->w0 - p->wd * p->wd, 2.0 * p->a * p->wd));
-    if (scale < 0.0)
-        out->forcing_per_rate = -out->forcing_per_rate;
+    out->forcing_per_rate = mmg_plant_forcing(p, scale);
     out->m_th = mmg_threshold_first_order(p);
 
     if (mmg_floquet_compute(p, &fl) != 0)
@@ -66,4 +68,28 @@ void mmg_plant_unit_response(const mmg_plant *pl, mmg_cplx resp[4])
     resp[3] = mmg_cscale(pl->g_beat, k);                        /* B, F_q = 1 */
     resp[0] = mmg_cmul(mmg_c(0.0, -1.0), resp[2]);              /* D, F_r = 1: F_q − iF_r = −i */
     resp[1] = mmg_cmul(mmg_c(0.0, 1.0), resp[3]);               /* B, F_r = 1: F_q + iF_r = +i */
+}
+
+int mmg_plant_drift(mmg_plant *pl, const mmg_sense *p_lo, double k_lo, const mmg_sense *p_hi,
+                    double k_hi, double h, double tdot)
+{
+    mmg_hill lo, hi;
+    mmg_cplx dA[2 * MMG_HILL_KMAX + 1], A1[2 * MMG_HILL_KMAX + 1], rot;
+    int K = pl->harmonics, k;
+    if (tdot == 0.0)
+        return 0;
+    if (mmg_hill_solve(p_lo, &lo) != 0 || mmg_hill_solve(p_hi, &hi) != 0)
+        return -1;
+    for (k = -K; k <= K; k++) {
+        mmg_cplx a = mmg_cscale(mmg_hill_coef(&hi, k), k_hi);
+        mmg_cplx b = mmg_cscale(mmg_hill_coef(&lo, k), k_lo);
+        dA[k + K] = mmg_cscale(mmg_csub(a, b), tdot / h);
+    }
+    if (mmg_hill_drift_correction(&pl->p, K, dA, A1) != 0)
+        return -1;
+    /* same mapping as the steady gains (F_q = 1 ⇔ F̂ = e^{iφd}), per rad/s */
+    rot = mmg_cexpi(-2.0 * pl->phi_d);
+    pl->g_dc = mmg_cadd(pl->g_dc, A1[K]);
+    pl->g_beat = mmg_cadd(pl->g_beat, mmg_cmul(mmg_cconj(A1[K - 1]), rot));
+    return 0;
 }

@@ -25,6 +25,16 @@ typedef struct mmg_plant {
 /* Returns 0; -1 if Hill's system is singular; -2 if unstable (|μ| >= 1). */
 int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out);
 
+/* Forcing per rad/s of rate: scale·|ω0² − Ω² + 2iaΩ| (signed like scale). */
+double mmg_plant_forcing(const mmg_sense *p, double scale);
+
+/* Correct the gains of pl (built at p) for a parameter drift: p_lo and
+ * p_hi are the parameters at T ∓ h/2 with forcing-per-rate k_lo, k_hi, and
+ * tdot the rate dT/dt, so that dA0/dt = tdot·(k_hi·a(p_hi) − k_lo·a(p_lo))/h.
+ * Returns 0 or -1. */
+int mmg_plant_drift(mmg_plant *pl, const mmg_sense *p_lo, double k_lo, const mmg_sense *p_hi,
+                    double k_hi, double h, double tdot);
+
 /* Demodulated z = D + B e^{iΔt} per unit forcing (output units/s²):
  * resp = {D, B} for F_r = 1, then {D, B} for F_q = 1. */
 void mmg_plant_unit_response(const mmg_plant *pl, mmg_cplx resp[4]);

@@ -104,30 +104,37 @@ int mmg_table_parse(const void *blob, size_t len, mmg_table_view *v)
     return MMG_OK;
 }
 
-/* Slope at grid point i from the quadratic through its neighbours
- * (one-sided at the ends): exact for quadratics on any grid. */
+/* Slope at grid point i: derivative of the Lagrange polynomial through the
+ * nearest 4 grid points (cubic; 3 or 2 points on tiny tables). With exact
+ * slopes for cubics, the Hermite interpolant below reproduces any cubic
+ * parameter curve exactly on any grid; the error is O(h^4) times the
+ * fourth derivative. */
 static double slope(const mmg_table_view *v, uint32_t i, int field)
 {
-    uint32_t n = v->npoints, a, b, c;
-    double x0, x1, x2, y0, y1, y2, x;
-    if (n == 2) {
-        return (mmg_table_point(v, 1, field) - mmg_table_point(v, 0, field)) /
-               (mmg_table_point(v, 1, MMG_TP_T) - mmg_table_point(v, 0, MMG_TP_T));
+    uint32_t n = v->npoints, w = n >= 4 ? 4 : n, a, j, k;
+    double x = mmg_table_point(v, i, MMG_TP_T), d = 0.0;
+    a = i >= 1 ? i - 1 : 0;
+    if (a + w > n)
+        a = n - w;
+    for (j = a; j < a + w; j++) {
+        /* derivative of the Lagrange basis l_j at x */
+        double xj = mmg_table_point(v, j, MMG_TP_T), den = 1.0, num = 0.0;
+        uint32_t m;
+        for (k = a; k < a + w; k++)
+            if (k != j)
+                den *= xj - mmg_table_point(v, k, MMG_TP_T);
+        for (m = a; m < a + w; m++) {
+            double prod = 1.0;
+            if (m == j)
+                continue;
+            for (k = a; k < a + w; k++)
+                if (k != j && k != m)
+                    prod *= x - mmg_table_point(v, k, MMG_TP_T);
+            num += prod;
+        }
+        d += mmg_table_point(v, j, field) * num / den;
     }
-    a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
-    b = a + 1;
-    c = a + 2;
-    x0 = mmg_table_point(v, a, MMG_TP_T);
-    x1 = mmg_table_point(v, b, MMG_TP_T);
-    x2 = mmg_table_point(v, c, MMG_TP_T);
-    y0 = mmg_table_point(v, a, field);
-    y1 = mmg_table_point(v, b, field);
-    y2 = mmg_table_point(v, c, field);
-    x = mmg_table_point(v, i, MMG_TP_T);
-    /* derivative of the Lagrange interpolant at x */
-    return y0 * ((x - x1) + (x - x2)) / ((x0 - x1) * (x0 - x2)) +
-           y1 * ((x - x0) + (x - x2)) / ((x1 - x0) * (x1 - x2)) +
-           y2 * ((x - x0) + (x - x1)) / ((x2 - x0) * (x2 - x1));
+    return d;
 }
 
 int mmg_table_interp(const mmg_table_view *v, double t, double out[5])

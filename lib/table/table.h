@@ -61,8 +61,9 @@ int mmg_table_parse(const void *blob, size_t len, mmg_table_view *v);
 double mmg_table_point(const mmg_table_view *v, uint32_t i, int field);
 
 /* Interpolate the physical parameters (f0, Q, m, φp, scale) at t: cubic
- * Hermite with finite-difference slopes (linear for two points). Returns
- * MMG_OK or MMG_E_TEMPERATURE outside [T_first, T_last]. */
+ * Hermite with slopes of the local 4-point cubic (exact for cubic curves;
+ * quadratic/linear on 3/2-point tables). Returns MMG_OK or
+ * MMG_E_TEMPERATURE outside [T_first, T_last]. */
 int mmg_table_interp(const mmg_table_view *v, double t, double out[5]);
 
 #endif

@@ -6,6 +6,7 @@
 #define PI 3.14159265358979323846
 #define EARTH 7.2921150e-5
 #define SUBSTEPS 16
+#define IU ((double complex)I) /* I is float complex: avoid promotion warnings */
 
 void synth_default(synth_params *p)
 {
@@ -31,12 +32,12 @@ int synth_hill(double w0, double a, double m, double phi_p, double wd, double wm
     for (i = 0; i < N; i++) {
         int kk = i - SYNTH_K;
         double w = wd + kk * wm;
-        M[i][i] = w0 * w0 - w * w + 2.0 * I * a * w;
+        M[i][i] = w0 * w0 - w * w + 2.0 * IU * a * w;
         /* ω0² m sin(ω_m t − φp)·α: sin = (e^{i·} − e^{−i·})/(2i) */
         if (i > 0)
-            M[i][i - 1] = w0 * w0 * m / (2.0 * I) * cexp(-I * phi_p);
+            M[i][i - 1] = w0 * w0 * m / (2.0 * IU) * cexp(-IU * phi_p);
         if (i < N - 1)
-            M[i][i + 1] = -w0 * w0 * m / (2.0 * I) * cexp(I * phi_p);
+            M[i][i + 1] = -w0 * w0 * m / (2.0 * IU) * cexp(IU * phi_p);
         M[i][N] = (kk == 0) ? 1.0 : 0.0;
     }
     for (k = 0; k < N; k++) {
@@ -106,7 +107,7 @@ double synth_rate(const synth *s)
 static void update_forcing(synth *s)
 {
     double Fr = s->forcing_per_rate * synth_rate(s), Fq = s->forcing_per_rate * s->p.quad;
-    s->Fhat = (Fq - I * Fr) * cexp(I * s->p.dev.drive_phase_rad);
+    s->Fhat = (Fq - IU * Fr) * cexp(IU * s->p.dev.drive_phase_rad);
 }
 
 /* exp(i·2π·frac(n·f/fs)) with the fraction taken in long double */
@@ -114,28 +115,50 @@ static double complex phasor(uint64_t n, double f, double fs)
 {
     long double c = fmodl((long double)n * ((long double)f / (long double)fs), 1.0L);
     double cd = (double)c;
-    return cexp(2.0 * PI * I * cd);
+    return cexp(2.0 * PI * IU * cd);
+}
+
+/* Drive and pump phasors at sample n: exact (long double phase) every
+ * REANCHOR samples, complex recurrence in between (error < 1e-13). */
+#define REANCHOR 512
+static void phasors(synth *s, uint64_t n, double complex *E, double complex *P)
+{
+    if (n != s->ph_n || !s->ph_valid) {
+        if (n == s->ph_n + 1 && s->ph_valid && n % REANCHOR != 0) {
+            s->ph_E *= s->ph_dE;
+            s->ph_P *= s->ph_dP;
+        } else {
+            s->ph_E = phasor(n, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz);
+            s->ph_P = phasor(n, s->p.dev.pump_freq_hz, s->p.dev.sample_rate_hz);
+            s->ph_dE = phasor(1, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz);
+            s->ph_dP = phasor(1, s->p.dev.pump_freq_hz, s->p.dev.sample_rate_hz);
+            s->ph_valid = 1;
+        }
+        s->ph_n = n;
+    }
+    *E = s->ph_E;
+    *P = s->ph_P;
 }
 
 /* steady state α and α' at sample n */
-static void steady(const synth *s, uint64_t n, double *x, double *v)
+static void steady(synth *s, uint64_t n, double *x, double *v)
 {
-    double complex E = phasor(n, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz);
-    double complex P = phasor(n, s->p.dev.pump_freq_hz, s->p.dev.sample_rate_hz);
-    double complex Pk = 1.0, Pinv = conj(P), sum = 0.0, dsum = 0.0;
+    double complex E, P, Pk = 1.0, Pinv, sum = 0.0, dsum = 0.0;
     int k;
+    phasors(s, n, &E, &P);
+    Pinv = conj(P);
     /* k = 0 .. K, then negative */
     for (k = 0; k <= SYNTH_K; k++) {
         double complex A = s->Fhat * s->a_k[k + SYNTH_K];
         sum += A * Pk;
-        dsum += I * (s->wd + k * s->wm) * A * Pk;
+        dsum += IU * (s->wd + k * s->wm) * A * Pk;
         Pk *= P;
     }
     Pk = Pinv;
     for (k = -1; k >= -SYNTH_K; k--) {
         double complex A = s->Fhat * s->a_k[k + SYNTH_K];
         sum += A * Pk;
-        dsum += I * (s->wd + k * s->wm) * A * Pk;
+        dsum += IU * (s->wd + k * s->wm) * A * Pk;
         Pk *= Pinv;
     }
     *x = creal(E * sum);
@@ -144,13 +167,16 @@ static void steady(const synth *s, uint64_t n, double *x, double *v)
 
 static void set_plant(synth *s)
 {
+    int i;
     s->w0 = 2.0 * PI * s->p.dev.sense_freq_hz;
     s->a = s->w0 / (2.0 * s->p.dev.sense_q);
     s->wd = 2.0 * PI * s->p.dev.drive_freq_hz;
     s->wm = 2.0 * PI * s->p.dev.pump_freq_hz;
     synth_hill(s->w0, s->a, s->p.dev.pump_depth, s->p.dev.pump_phase_rad, s->wd, s->wm, s->a_k);
     s->forcing_per_rate =
-        s->p.dev.scale_factor * cabs(s->w0 * s->w0 - s->wd * s->wd + 2.0 * I * s->a * s->wd);
+        s->p.dev.scale_factor * cabs(s->w0 * s->w0 - s->wd * s->wd + 2.0 * IU * s->a * s->wd);
+    for (i = 0; i <= 2 * SUBSTEPS; i++)
+        s->rot[i] = cexp(IU * s->wm * (0.5 * i) / (s->p.dev.sample_rate_hz * SUBSTEPS));
 }
 
 int synth_init(synth *s, const synth_params *p)
@@ -162,6 +188,7 @@ int synth_init(synth *s, const synth_params *p)
     s->rng[1] = 0xbf58476d1ce4e5b9ull + 0x94d049bb133111ebull * p->seed;
     next64(s);
     next64(s);
+    s->fb_rot = cexp(IU * p->dev.drive_phase_rad);
     update_forcing(s);
     /* amplitude scale for deciding when the transient is negligible */
     s->scale_amp = s->forcing_per_rate * cabs(s->a_k[SYNTH_K]) * (EARTH + fabs(p->quad) + fabs(p->bias));
@@ -211,14 +238,14 @@ void synth_set_beta(synth *s, double beta) { switch_steady(s, ch_beta, beta, 0.0
 void synth_set_attitude(synth *s, double roll, double pitch) { switch_steady(s, ch_att, roll, pitch); }
 void synth_set_sense(synth *s, double f0, double q)
 {
-    /* a slow drift: the homogeneous part is kept as is (adiabatic) */
-    ch_sense(s, f0, q);
+    /* α and α' stay continuous: the small step of the steady state becomes
+     * a transient of the new plant */
+    switch_steady(s, ch_sense, f0, q);
 }
 
-static void hom_rhs(const synth *s, double t, double x, double v, double *dx, double *dv)
+static void hom_rhs(const synth *s, double sn, double x, double v, double *dx, double *dv)
 {
-    double k = s->w0 * s->w0 *
-               (1.0 + s->p.dev.pump_depth * sin(s->wm * t - s->p.dev.pump_phase_rad));
+    double k = s->w0 * s->w0 * (1.0 + s->p.dev.pump_depth * sn);
     *dx = v;
     *dv = -2.0 * s->a * v - k * x;
 }
@@ -226,15 +253,21 @@ static void hom_rhs(const synth *s, double t, double x, double v, double *dx, do
 static void hom_advance(synth *s)
 {
     double h = 1.0 / (s->p.dev.sample_rate_hz * SUBSTEPS);
-    double t0 = (double)s->n / s->p.dev.sample_rate_hz;
+    double complex E, P, base;
+    double sn[2 * SUBSTEPS + 1];
     int i;
+    /* sin(ω_m t − φp) at the 2·SUBSTEPS+1 half-step times of this sample */
+    phasors(s, s->n, &E, &P);
+    base = P * cexp(-IU * s->p.dev.pump_phase_rad);
+    for (i = 0; i <= 2 * SUBSTEPS; i++)
+        sn[i] = cimag(base * s->rot[i]);
     for (i = 0; i < SUBSTEPS; i++) {
-        double t = t0 + i * h, x = s->xh, v = s->vh;
+        double x = s->xh, v = s->vh;
         double k1x, k1v, k2x, k2v, k3x, k3v, k4x, k4v;
-        hom_rhs(s, t, x, v, &k1x, &k1v);
-        hom_rhs(s, t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v, &k2x, &k2v);
-        hom_rhs(s, t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v, &k3x, &k3v);
-        hom_rhs(s, t + h, x + h * k3x, v + h * k3v, &k4x, &k4v);
+        hom_rhs(s, sn[2 * i], x, v, &k1x, &k1v);
+        hom_rhs(s, sn[2 * i + 1], x + 0.5 * h * k1x, v + 0.5 * h * k1v, &k2x, &k2v);
+        hom_rhs(s, sn[2 * i + 1], x + 0.5 * h * k2x, v + 0.5 * h * k2v, &k3x, &k3v);
+        hom_rhs(s, sn[2 * i + 2], x + h * k3x, v + h * k3v, &k4x, &k4v);
         s->xh = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
         s->vh = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
     }
@@ -250,9 +283,9 @@ static double one(synth *s)
     if (s->h_active)
         y += s->xh;
     {
-        double complex E = phasor(s->n, s->p.dev.drive_freq_hz, s->p.dev.sample_rate_hz) *
-                           cexp(I * s->p.dev.drive_phase_rad);
-        y += creal((s->p.fb_re + I * s->p.fb_im) * E);
+        double complex E, P;
+        phasors(s, s->n, &E, &P);
+        y += creal((s->p.fb_re + IU * s->p.fb_im) * s->fb_rot * E);
     }
     y += s->p.dc;
     if (s->p.sigma > 0.0)
@@ -293,11 +326,11 @@ double synth_crlb_heading(const synth_params *p, uint64_t n, int nfree)
             synth_earth_rate_y(p->heading - 1e-6, 0, p->dev.latitude_rad, p->roll, p->pitch)) /
            2e-6;
     for (i = 0; i < n; i++) {
-        double complex E = phasor(i, p->dev.drive_freq_hz, p->dev.sample_rate_hz) *
-                           cexp(I * p->dev.drive_phase_rad);
-        double complex P = phasor(i, p->dev.pump_freq_hz, p->dev.sample_rate_hz);
-        double complex Pk = 1.0, Pinv = conj(P), sum = 0.0;
+        double complex E0, P, E, Pk = 1.0, Pinv, sum = 0.0;
         double g[4];
+        phasors(&s, i, &E0, &P);
+        E = E0 * cexp(IU * p->dev.drive_phase_rad);
+        Pinv = conj(P);
         for (k = 0; k <= SYNTH_K; k++) {
             sum += s.a_k[k + SYNTH_K] * Pk;
             Pk *= P;
@@ -309,14 +342,12 @@ double synth_crlb_heading(const synth_params *p, uint64_t n, int nfree)
         }
         /* α per unit F̂·e^{−iφd}... : F̂_rate = −i·fpr·e^{iφd}, F̂_q = fpr·e^{iφd} */
         {
-            double complex base =
-                phasor(i, p->dev.drive_freq_hz, p->dev.sample_rate_hz) * sum * s.forcing_per_rate *
-                cexp(I * p->dev.drive_phase_rad);
-            g[0] = creal(-I * base) * dpsi;
+            double complex base = E0 * sum * s.forcing_per_rate * cexp(IU * p->dev.drive_phase_rad);
+            g[0] = creal(-IU * base) * dpsi;
             g[1] = creal(base);
         }
         g[2] = creal(E);
-        g[3] = creal(I * E);
+        g[3] = creal(IU * E);
         for (r = 0; r < nfree; r++)
             for (c = 0; c < nfree; c++)
                 J[r][c] += g[r] * g[c];

@@ -43,6 +43,11 @@ typedef struct synth {
     double xh, vh;                       /* homogeneous part */
     int h_active;
     double scale_amp;
+    double complex rot[2 * 16 + 1]; /* pump rotation over half sub-steps */
+    double complex fb_rot;
+    uint64_t ph_n;
+    int ph_valid;
+    double complex ph_E, ph_P, ph_dE, ph_dP;
     uint64_t rng[2];
     int have_spare;
     double spare;
