@@ -1,1 +1,18 @@
-# (filled in by its issue)
+# API reference (Doxygen). Undocumented public symbols, parameters or
+# return values are errors: the 'doxygen warnings' test fails on any.
+doxygen = find_program('doxygen', required : false)
+if doxygen.found()
+  doxy_conf = configuration_data()
+  doxy_conf.set('VERSION', meson.project_version())
+  doxy_conf.set('TOP_SRCDIR', meson.project_source_root())
+  doxy_conf.set('OUTPUT_DIR', meson.current_build_dir())
+  doxy_conf.set('WARN_AS_ERROR', 'FAIL_ON_WARNINGS')
+  doxyfile = configure_file(input : 'Doxyfile.in', output : 'Doxyfile', configuration : doxy_conf)
+  docs_html = custom_target('doxygen-html',
+    input : [doxyfile, files('../include/mmg/mmg.h', '../include/mmg/cal.h', '../include/mmg/sim.h')],
+    output : 'html', command : [doxygen, doxyfile],
+    build_by_default : false, install : false)
+  alias_target('docs', docs_html)
+  test('doxygen warnings', doxygen, args : [doxyfile], workdir : meson.current_build_dir(),
+    suite : 'docs')
+endif

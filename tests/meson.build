@@ -44,7 +44,7 @@ test('e2e acceptance',
 
 # white-box unit tests: runtime internals (+ the independent generator)
 complex_args = cc.get_supported_arguments(['-fcx-limited-range'])
-foreach t : ['nco', 'filters', 'model']
+foreach t : ['nco', 'filters', 'model', 'positions']
   test(t, executable('test_' + t, 'unit/test_' + t + '.c', include_directories : test_inc,
       c_args : complex_args, dependencies : test_deps + [mmg_internal_dep, synth_dep]),
     suite : 'unit', timeout : 300)

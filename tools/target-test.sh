@@ -18,7 +18,6 @@
 # relative, hashes exact). Last line: "target: N passed, N failed".
 set -u
 cd "$(dirname "$0")/.." || exit 2
-ROOT=$PWD
 
 install=0 require=0 m4f=1 sizes=1
 for a in "$@"; do
@@ -68,8 +67,15 @@ setup() { # dir, meson args...
     local d=$1
     shift
     if [ ! -f "$d/build.ninja" ]; then
-        meson setup "$d" "$@" >"$ROOT/$d.setup.log" 2>&1 ||
-            { mkdir -p "$d"; fail "meson setup $d (see $d.setup.log)"; return 1; }
+        local log=${TMPDIR:-/tmp}/target-test.$$.$d.setup.log
+        if meson setup "$d" "$@" >"$log" 2>&1; then
+            mv "$log" "$d/target-setup.log"
+        else
+            fail "meson setup $d:"
+            tail -20 "$log"
+            rm -f "$log"
+            return 1
+        fi
     fi
     if ninja -C "$d" >"$d/target-build.log" 2>&1; then
         if grep -q 'warning:' "$d/target-build.log"; then

@@ -166,7 +166,8 @@ typedef struct mmg_cal_table_info {
     size_t struct_size;
     unsigned version;        /**< format version */
     unsigned points;         /**< grid points */
-    double t_min, t_max;     /**< temperature axis, °C */
+    double t_min;            /**< lowest temperature of the axis, °C */
+    double t_max;            /**< highest temperature of the axis, °C */
     double t_ref;            /**< reference (start) temperature, °C */
     double sample_rate_hz;   /**< configuration the table was built for */
     double drive_freq_hz;    /**< ... */

@@ -40,7 +40,7 @@ MMG_API int mmg_cal_steady(const mmg_config *cfg, mmg_cal_response *out)
     r.m_th = mmg_threshold_first_order(&p);
     if (rc == MMG_E_THRESHOLD) {
         /* reported, not accepted: the multiplier says how unstable */
-        double nan = NAN;
+        double nan = (double)NAN;
         if (mmg_floquet_compute(&p, &fl) != 0)
             return MMG_E_NUMERIC;
         r.floquet_max = fl.mu_max;

@@ -25,11 +25,11 @@ MMG_API int mmg_get_azimuth(const mmg *h, mmg_azimuth *out)
     a.samples = h->samples;
     a.rejected = h->rejected;
     a.elapsed_s = (double)h->samples / h->cfg.sample_rate_hz;
-    a.azimuth_rad = a.azimuth_alt_rad = NAN;
+    a.azimuth_rad = a.azimuth_alt_rad = (double)NAN;
     a.sigma_rad = HUGE_VAL;
-    a.rate_rad_s = a.quadrature_rad_s = a.center = a.swing = NAN;
+    a.rate_rad_s = a.quadrature_rad_s = a.center = a.swing = (double)NAN;
     a.rate_sigma_rad_s = a.quadrature_sigma_rad_s = HUGE_VAL;
-    a.feedthrough_re = a.feedthrough_im = NAN;
+    a.feedthrough_re = a.feedthrough_im = (double)NAN;
     if (h->rejected)
         a.flags |= MMG_FLAG_REJECTED;
     if (h->table.loaded)

@@ -130,7 +130,7 @@ static void build(void *mem, const mmg_config *full, const mmg_chain *ch, const 
 
     h->ring = full->output_ring > 0 ? (mmg_output *)((unsigned char *)mem + ring_off) : NULL;
     h->ring_cap = (uint32_t)full->output_ring;
-    h->temperature = NAN;
+    h->temperature = (double)NAN;
     stream_reset(h);
 }
 

@@ -137,8 +137,11 @@ MMG_API int mmg_set_position(mmg *h, double body_angle_rad)
         return MMG_E_POSITIONS;
     finish_segment(h);
     h->beta = body_angle_rad;
-    /* +1: the block in progress straddles the start of the move */
+    /* +1: the block in progress straddles the start of the move; and a move
+     * right after start must not cut the start-up settling short */
     h->seg_first = h->out_index + 1 + h->settle_position;
+    if (h->seg_first < h->settle_start)
+        h->seg_first = h->settle_start;
     return MMG_OK;
 }
 

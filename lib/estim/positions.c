@@ -208,7 +208,7 @@ int mmg_positions_fit(const mmg_positions *p, double latitude, mmg_pos_fit *out)
     int n = 0, nd = 0, i, k;
 
     memset(out, 0, sizeof(*out));
-    out->psi = out->psi_alt = NAN;
+    out->psi = out->psi_alt = (double)NAN;
     out->sigma = HUGE_VAL;
     for (i = 0; i < p->count; i++) {
         const mmg_pos_rec *r = &p->rec[i];

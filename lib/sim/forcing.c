@@ -65,9 +65,9 @@ void mmg__sim_body_rate(const mmg_sim *s, uint64_t n, double w[3])
 {
     int i;
     if (s->p.plant == MMG_SIM_PLANT_EQ3) {
-        double tau = (double)(n - s->e3.n_set) * s->h;
+        double tau = (double)(n - s->e3.n_set) / s->fs;
         for (i = 0; i < 3; i++)
-            w[i] = s->e3.rate0[i] + s->e3.rdot[i] * tau;
+            w[i] = s->md.earth[i] + s->e3.base0[i] + s->e3.rdot[i] * tau;
         return;
     }
     for (i = 0; i < 3; i++)

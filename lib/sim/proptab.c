@@ -137,7 +137,7 @@ int mmg_sim_tab_build(const mmg_sim_axis *ax, mmg_sim_tab *t)
         !isfinite(ax->m) || !isfinite(ax->phi_p) || !isfinite(ax->w0 * ax->h))
         return -1;
     memset(t, 0, sizeof(*t));
-    for (N = 16; N <= MMG_SIM_TAB_NMAX; N *= 2) {
+    for (N = 32; N <= MMG_SIM_TAB_NMAX; N *= 2) {
         double scale[2];
         int ok = 1, J = 0;
         for (i = 0; i < N; i++)
@@ -159,8 +159,10 @@ int mmg_sim_tab_build(const mmg_sim_axis *ax, mmg_sim_tab *t)
             double tol;
             int jf = 0;
             scale[fm] = band_max((const mmg_cplx(*)[MMG_SIM_TAB_E])c, 0, 0, fam[fm], fam[fm + 1]);
-            tol = 1e-16 * scale[fm];
-            /* the spectrum must have reached the rounding level by N/4 */
+            /* 1e-15: 30x above the rounding floor of the DFT (node values carry
+             * ~2e-16 relative error, averaged over N >= 32 nodes) */
+            tol = 1e-15 * scale[fm];
+            /* the spectrum must have fallen below it by N/4 (no aliasing) */
             if (band_max((const mmg_cplx(*)[MMG_SIM_TAB_E])c, N / 4, N / 2, fam[fm],
                          fam[fm + 1]) > tol)
                 ok = 0;

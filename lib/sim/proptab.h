@@ -13,10 +13,11 @@
  *
  * The builder integrates Φ and the Lyapunov equation Q' = AQ + QAᵀ + bbᵀ at
  * N equally spaced phases by a Taylor-series method (order <= 40, sub-steps
- * of ω·h_s <= 0.5, truncation < 1e-20), takes the DFT, and keeps the
- * harmonics j <= J above 1e-16 of each family's scale (rounding level),
- * doubling N until the spectrum has reached that level by j = N/4 (so the
- * aliasing is below it too). */
+ * of ω·h_s <= 0.5, truncation < 1e-22), takes the DFT, and keeps the
+ * harmonics j <= J above 1e-15 of each family's scale (Φ: 1; L: its
+ * largest entry), doubling N from 32 until the spectrum has fallen below
+ * that level by j = N/4 (so the aliasing is below it too). Each entry is
+ * then within ~2e-15 of its exact value at every phase. */
 #ifndef MMG_SIM_PROPTAB_H
 #define MMG_SIM_PROPTAB_H
 

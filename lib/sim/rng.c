@@ -86,16 +86,15 @@ static double tail(mmg_sim_rng *g)
     }
 }
 
-double mmg_sim_rng_normal(mmg_sim_rng *g)
+double mmg_sim_rng_normal_slow(mmg_sim_rng *g, uint64_t u)
 {
     for (;;) {
-        uint64_t u = mmg_sim_rng_u64(g);
         unsigned i = (unsigned)(u & 0xffu);  /* layer: bits 0..7 */
         int neg = (int)((u >> 8) & 1u);       /* sign: bit 8 */
         uint64_t j = u >> 11;                 /* abscissa: bits 11..63 */
         double x = (double)j * mmg_sim_zig_w[i];
         double v, y;
-        if (j < mmg_sim_zig_k[i])             /* inside the layer's core (99 %) */
+        if (j < mmg_sim_zig_k[i])             /* inside the layer's core */
             return neg ? -x : x;
         if (i == 0) {
             x = tail(g);
@@ -106,5 +105,6 @@ double mmg_sim_rng_normal(mmg_sim_rng *g)
         y = mmg_sim_zig_f[i] + v * (mmg_sim_zig_f[i + 1] - mmg_sim_zig_f[i]);
         if (y < mmg_sim_exp_neg(-0.5 * x * x))
             return neg ? -x : x;
+        u = mmg_sim_rng_u64(g); /* rejected: start over with a new word */
     }
 }

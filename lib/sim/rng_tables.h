@@ -12,13 +12,15 @@
 #ifndef MMG_SIM_RNG_TABLES_H
 #define MMG_SIM_RNG_TABLES_H
 
-#include <stdint.h>
+/* Included by rng.c only; mmg_sim_zig_w and mmg_sim_zig_k are declared in
+ * rng.h for the inline fast path. */
+#include "sim/rng.h"
 
 /* base-layer edge r */
 #define MMG_SIM_ZIG_R 0x1.d3bb48209ad33p+1
 
 /* w[i] = x[i] * 2^-53: abscissa = j * w[i] for a 53-bit integer j */
-static const double mmg_sim_zig_w[256] = {
+const double mmg_sim_zig_w[256] = {
     0x1.f493b7815d982p-52,
     0x1.d3bb48209ad33p-52,
     0x1.b981f3878fdb0p-52,
@@ -278,7 +280,7 @@ static const double mmg_sim_zig_w[256] = {
 };
 
 /* k[i] = floor(2^53 * x[i+1] / x[i]): j < k[i] means x < x[i+1] (inside) */
-static const uint64_t mmg_sim_zig_k[256] = {
+const uint64_t mmg_sim_zig_k[256] = {
     UINT64_C(8416190284947146),
     UINT64_C(8502199523358867),
     UINT64_C(8670250209927256),

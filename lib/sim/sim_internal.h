@@ -73,6 +73,8 @@ typedef struct mmg_sim_lin {
     double tr_thr;          /* dropped once |W| <= tr_thr */
 } mmg_sim_lin;
 
+#define MMG_SIM_E3_ORDER 40
+
 /* Taylor engine of eq. (3), see eq3.c. Coordinates a = G_p α, b = G_p β
  * (output units), g = γ/γ0; y = (a, ȧ, b, ḃ, g, ġ). */
 typedef struct mmg_sim_eq3 {
@@ -80,7 +82,7 @@ typedef struct mmg_sim_eq3 {
     double G, kg;           /* pickoff gain G_p, and κ_g = G_p γ0 */
     double gam0;            /* γ0 */
     double iA, iB, iC;      /* inertias */
-    double rate0[3];        /* body rate (Earth + base) at sample n_set */
+    double base0[3];        /* base rate at sample n_set (Earth rate: md.earth) */
     double rdot[3];         /* its ramp, rad/s² */
     uint64_t n_set;
     int ramp;               /* rdot != 0 */
@@ -94,7 +96,7 @@ typedef struct mmg_sim_eq3 {
     mmg_cplx epd;           /* e^{iφ_d} */
     mmg_cplx emp;           /* e^{−iφ_p} */
     mmg_sim_tab tab_a, tab_b; /* noise of the α and β axes */
-    double wpow[3][64];     /* (ω h_s)^k / k! for drive (0) and pump (1) */
+    double wpow[2][MMG_SIM_E3_ORDER + 1]; /* (ω h_s)^k / k!: drive (0), pump (1) */
 } mmg_sim_eq3;
 
 struct mmg_sim {
@@ -134,7 +136,8 @@ double mmg__sim_lin_drive_now(const mmg_sim *s);
 
 /* eq3.c */
 int mmg__sim_eq3_setup(mmg_sim *s, int from_rest);
-int mmg__sim_eq3_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_params *np);
+int mmg__sim_eq3_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_params *np,
+                        int restart_ramp);
 void mmg__sim_eq3_run(mmg_sim *s, double *out, size_t n);
 
 #endif

@@ -1,1 +1,11 @@
-# simulator tests (lib/sim)
+# Simulator tests (lib/sim). White-box tests link the cal + runtime
+# internals; the runtime test uses the public shared libraries.
+sim_test_inc = include_directories('../support')
+sim_test_args = cc.get_supported_arguments(['-fcx-limited-range'])
+
+foreach t : ['eq7', 'eq4', 'eq3']
+  test('sim ' + t, executable('test_sim_' + t, 'test_sim_' + t + '.c',
+      include_directories : sim_test_inc, c_args : sim_test_args,
+      dependencies : [cmocka_dep, mmg_cal_internal_dep, synth_dep]),
+    suite : 'sim', timeout : 120)
+endforeach

@@ -5,14 +5,14 @@
 
 #define PI 3.14159265358979323846
 #define EARTH 7.2921150e-5
-#define SUBSTEPS 16
+#define SUBSTEPS_MAX 256
 #define IU ((double complex)I) /* I is float complex: avoid promotion warnings */
 
 void synth_default(synth_params *p)
 {
     memset(p, 0, sizeof(*p));
     mmg_config_init(&p->dev);
-    p->rate_override = NAN;
+    p->rate_override = (double)NAN;
     p->seed = 1;
 }
 
@@ -175,8 +175,15 @@ static void set_plant(synth *s)
     synth_hill(s->w0, s->a, s->p.dev.pump_depth, s->p.dev.pump_phase_rad, s->wd, s->wm, s->a_k);
     s->forcing_per_rate =
         s->p.dev.scale_factor * cabs(s->w0 * s->w0 - s->wd * s->wd + 2.0 * IU * s->a * s->wd);
-    for (i = 0; i <= 2 * SUBSTEPS; i++)
-        s->rot[i] = cexp(IU * s->wm * (0.5 * i) / (s->p.dev.sample_rate_hz * SUBSTEPS));
+    /* RK4 sub-steps with ω0·h <= 0.005: relative phase error of the
+     * transient ~(ω0 h)^4/120 per radian, 5e-12 */
+    s->substeps = (int)ceil(s->w0 / (s->p.dev.sample_rate_hz * 0.005));
+    if (s->substeps < 8)
+        s->substeps = 8;
+    if (s->substeps > SUBSTEPS_MAX)
+        s->substeps = SUBSTEPS_MAX;
+    for (i = 0; i <= 2 * s->substeps; i++)
+        s->rot[i] = cexp(IU * s->wm * (0.5 * i) / (s->p.dev.sample_rate_hz * s->substeps));
 }
 
 int synth_init(synth *s, const synth_params *p)
@@ -252,16 +259,17 @@ static void hom_rhs(const synth *s, double sn, double x, double v, double *dx, d
 
 static void hom_advance(synth *s)
 {
-    double h = 1.0 / (s->p.dev.sample_rate_hz * SUBSTEPS);
+    int ns = s->substeps;
+    double h = 1.0 / (s->p.dev.sample_rate_hz * ns);
     double complex E, P, base;
-    double sn[2 * SUBSTEPS + 1];
+    double sn[2 * SUBSTEPS_MAX + 1];
     int i;
-    /* sin(ω_m t − φp) at the 2·SUBSTEPS+1 half-step times of this sample */
+    /* sin(ω_m t − φp) at the 2·ns+1 half-step times of this sample */
     phasors(s, s->n, &E, &P);
     base = P * cexp(-IU * s->p.dev.pump_phase_rad);
-    for (i = 0; i <= 2 * SUBSTEPS; i++)
+    for (i = 0; i <= 2 * ns; i++)
         sn[i] = cimag(base * s->rot[i]);
-    for (i = 0; i < SUBSTEPS; i++) {
+    for (i = 0; i < ns; i++) {
         double x = s->xh, v = s->vh;
         double k1x, k1v, k2x, k2v, k3x, k3v, k4x, k4v;
         hom_rhs(s, sn[2 * i], x, v, &k1x, &k1v);

@@ -43,7 +43,8 @@ typedef struct synth {
     double xh, vh;                       /* homogeneous part */
     int h_active;
     double scale_amp;
-    double complex rot[2 * 16 + 1]; /* pump rotation over half sub-steps */
+    double complex rot[2 * 256 + 1]; /* pump rotation over half sub-steps */
+    int substeps;
     double complex fb_rot;
     uint64_t ph_n;
     int ph_valid;

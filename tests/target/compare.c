@@ -1,6 +1,8 @@
 /* Host/target agreement: compare the "V name hex tol" lines of two logs.
  * tol "int" and "exact": identical bits; a number: relative difference
- * |a − b| / max(|a|, |b|) at most tol; "info": reported, never fails.
+ * |a − b| / max(|a|, |b|) at most tol; "info" (a double) and "infoint"
+ * (a hash): reported, never fail. When the two logs disagree on a
+ * value's tolerance, the weaker one applies.
  * Every V name of the first log must be in the second. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -65,7 +67,8 @@ int tp_compare(const char *fa, const char *fb)
         return 2;
     }
     for (i = 0; i < na; i++) {
-        const val *x = &A[i], *y = NULL;
+        val *x = &A[i];
+        const val *y = NULL;
         int bad = 0, isint = strcmp(x->tol, "int") == 0;
         double rel = 0.0;
         for (j = 0; j < nb; j++)
@@ -77,10 +80,19 @@ int tp_compare(const char *fa, const char *fb)
             continue;
         }
         checked++;
-        if (isint || strcmp(x->tol, "exact") == 0) {
+        /* the weaker of the two sides' tolerances: a target may declare a
+         * value informational (TP_SOFT_DOUBLE in tp.h) */
+        if (strcmp(y->tol, "infoint") == 0 || strcmp(y->tol, "info") == 0) {
+            strcpy(x->tol, strcmp(y->tol, "infoint") == 0 || isint ? "infoint" : "info");
+            isint = 0;
+        }
+        if (isint || strcmp(x->tol, "exact") == 0 || strcmp(x->tol, "infoint") == 0) {
+            int info = strcmp(x->tol, "infoint") == 0;
             bad = x->bits != y->bits;
-            printf("%s %-34s %s\n", bad ? "FAIL" : "ok  ", x->name,
+            printf("%s %-34s %s\n", info ? "info" : (bad ? "FAIL" : "ok  "), x->name,
                    bad ? "differs" : "identical");
+            if (info)
+                bad = 0;
         } else {
             double a = as_double(x->bits), b = as_double(y->bits);
             double m = fmax(fabs(a), fabs(b));

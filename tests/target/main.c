@@ -102,6 +102,7 @@ int main(int argc, char **argv)
     t_config();
     t_nco();
     t_create();
+    t_inside();
     t_e2e();
 #if defined(__arm__)
     measure();

@@ -8,7 +8,7 @@
 # tools/target-test.sh drives both and compares their values.
 
 tt_sources = files('main.c', 'tp.c', 'gen.c', 't_config.c', 't_nco.c', 't_create.c',
-  't_e2e.c', 't_bench.c')
+  't_inside.c', 't_e2e.c', 't_bench.c')
 tt_inc = [inc, libinc] # libinc: white-box NCO test (lib/dsp/nco.h)
 tt_args = ['-DMMG_STATIC']
 
@@ -78,4 +78,10 @@ elif not meson.is_cross_build()
     link_with : mmg_lib.get_static_lib(),
     dependencies : libm)
   test('target-host', tt_host, timeout : 120, suite : 'target')
+  # not a test: the single-precision study of docs/embedded.md
+  executable('mmg-float-study', 'float_study.c', 'gen.c',
+    include_directories : tt_inc,
+    c_args : tt_args,
+    link_with : mmg_lib.get_static_lib(),
+    dependencies : libm)
 endif

@@ -3,8 +3,10 @@
  * stack pointer, then the reset handler. The reset handler enables the FPU
  * before anything can execute a floating-point instruction (otherwise the
  * first one faults: "Lockup: can't escalate 3 to HardFault"), then enters
- * newlib's _start (rdimon crt0: semihosting heap/stack info, .bss clear,
- * initialise_monitor_handles, main, exit -> semihosting SYS_EXIT). */
+ * newlib's _start (rdimon-crt0 from --specs=rdimon.specs: SP from
+ * semihosting SYS_HEAPINFO, .bss cleared, initialise_monitor_handles()
+ * (ours, semihost.c), main, exit -> rdimon's _exit -> SYS_EXIT_EXTENDED
+ * with main's return value, which QEMU makes its exit status). */
     .syntax unified
     .thumb
 

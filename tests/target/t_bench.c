@@ -118,10 +118,20 @@ void t_bench(void)
     line("bench: stack depth of mmg_create_in, bytes", (double)st_create, 0, "");
     line("bench: stack depth of mmg_feed_samples_f64, bytes", (double)st_feed, 0, "");
     line("bench: stack depth of mmg_get_azimuth, bytes", (double)st_az, 0, "");
+#if defined(__ARM_FP) && (__ARM_FP & 8)
+    /* double-precision FPU (Cortex-M7): the goal applies */
     line("bench: CPU load at 100 kHz on a 400 MHz Cortex-M7 at 1 instruction/cycle, %",
          per_feed * 100000.0 / 400e6 * 100.0, 2, "");
     tp_puts(per_feed <= 80.0 ? "I bench: goal <= 80 instructions/sample: met\n"
                              : "I bench: goal <= 80 instructions/sample: MISSED\n");
+#else
+    /* no double-precision FPU (Cortex-M4F): every double operation is a
+     * libgcc call (__aeabi_dmul, __aeabi_dadd, ...) */
+    line("bench: CPU load at 100 kHz on a 168 MHz Cortex-M4F at 1 instruction/cycle, %",
+         per_feed * 100000.0 / 168e6 * 100.0, 1, "");
+    line("bench: CPU load at 100 kHz on a 240 MHz Cortex-M4F at 1 instruction/cycle, %",
+         per_feed * 100000.0 / 240e6 * 100.0, 1, "");
+#endif
     tp_check(per_feed > 0.0, "bench: feed cost measured");
 #else
     tp_puts("I bench: no instruction timer on this platform\n");

@@ -130,5 +130,5 @@ void t_create(void)
     tp_check(untouched(align_up(fp2) + fp2), "create: second handle stays in its bytes");
     tp_value("create.ring.z_re[119]", o1[119].z_re, "1e-12");
     tp_value("create.ring.z_im[119]", o1[119].z_im, "1e-12");
-    tp_value_u64("gen.short.hash", g.hash);
+    tp_value_hash("gen.short.hash", g.hash);
 }

@@ -76,7 +76,7 @@ static void report(const char *tag, const mmg_azimuth *a, const tg_gen *g)
     VAL(swing, "1e-12");
 #undef VAL
     memcpy(name + n, ".stream_hash", sizeof(".stream_hash"));
-    tp_value_u64(name, g->hash);
+    tp_value_hash(name, g->hash);
     memcpy(name + n, ".state_flags", sizeof(".state_flags"));
     tp_value_u64(name, (uint64_t)a->state << 32 | a->flags);
     tp_puts("I ");
@@ -100,6 +100,20 @@ static void report(const char *tag, const mmg_azimuth *a, const tg_gen *g)
         tp_write(hx, 4);
     }
     tp_nl();
+}
+
+void tp_profile_b(mmg_config *c)
+{
+    mmg_config_init(c);
+    c->sample_rate_hz = 96000.0;
+    c->drive_freq_hz = 2345.75;
+    c->drive_phase_rad = 0.3;
+    c->sense_freq_hz = 2345.0;
+    c->sense_q = 800.0;
+    c->pump_freq_hz = 4691.75;
+    c->pump_depth = 0.0015;
+    c->pump_phase_rad = -0.2;
+    c->latitude_rad = 40.0 * DEG;
 }
 
 /* The generator's own kernels against libm: they must be accurate (the
@@ -176,4 +190,32 @@ void t_e2e(void)
     tp_check(ok && near(a.quadrature_rad_s, gp.quad_rad_s, 5.0 * a.rate_sigma_rad_s + 1e-9),
              "e2e noisy: quadrature within 5 sigma");
     report("e2e.noisy", &a, &g);
+
+    /* a second profile, away from the default's round numbers: f_s 96 kHz,
+     * drive 2345.75 Hz, sense detuned to 2345 Hz with Q 800, pump
+     * 4691.75 Hz (Δ = 0.25 Hz) at depth 0.0015 (~half its threshold),
+     * non-zero drive and pump phases, latitude 40°, heading 310°. Here the
+     * host's and the target's libm differ in the last bit for some mixer
+     * phasors, so this run is the real test of the 1e-12 agreement. */
+    memset(&gp, 0, sizeof(gp));
+    tp_profile_b(&gp.dev);
+    gp.phase_den = 384000; /* drive 9383/Q·f_s, pump 18767/Q·f_s */
+    psi = 310.0 * DEG;
+    gp.heading_rad = psi;
+    gp.quad_rad_s = -3.0 * TG_EARTH_RATE;
+    gp.fb_re = -0.01;
+    gp.fb_im = 0.03;
+    gp.dc = -0.02;
+    gp.seed = 2;
+    n = (uint64_t)(0.75 * TP_E2E_SECONDS * 96000.0);
+    ok = mmg_config_check(&gp.dev, NULL, 0) == MMG_OK && run(&gp, n, &a, &g, NULL) == MMG_OK;
+    err = fabs(a.azimuth_rad - psi);
+    tp_check(ok && a.state != MMG_STATE_SETTLING && a.samples == n,
+             "e2e profile B (detuned, phases, 96 kHz): estimate available");
+    tp_check(ok && err < 1e-3 * DEG && near(a.quadrature_rad_s, gp.quad_rad_s, 1e-6 * TG_EARTH_RATE),
+             "e2e profile B: azimuth within 0.001 deg of 310 deg, quadrature exact");
+    report("e2e.profileB", &a, &g);
+    tp_puts("I e2e.profileB: |azimuth error| = ");
+    tp_put_dbl(err / DEG);
+    tp_puts(" deg\n");
 }

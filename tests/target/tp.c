@@ -150,6 +150,23 @@ void tp_value_u64(const char *name, uint64_t v)
     tp_nl();
 }
 
+void tp_value_info_u64(const char *name, uint64_t v)
+{
+    tp_puts("V ");
+    tp_puts(name);
+    tp_write(" ", 1);
+    tp_put_hex64(v);
+    tp_puts(" infoint\n");
+}
+
+void tp_value_hash(const char *name, uint64_t v)
+{
+    if (TP_SOFT_DOUBLE)
+        tp_value_info_u64(name, v);
+    else
+        tp_value_u64(name, v);
+}
+
 unsigned tp_failed(void) { return n_fail; }
 
 int tp_summary(void)

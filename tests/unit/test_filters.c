@@ -132,7 +132,7 @@ static void mixer_cic_exact_response(void **st)
             mmg_cplx y;
             for (j = 0; j < N; j++) {
                 long n = (long)b * N + j;
-                long double cyc = fmodl((long double)n * ((long double)fd / fs), 1.0L);
+                long double cyc = fmodl((long double)n * ((long double)fd / (long double)fs), 1.0L);
                 double th = 2 * PI * (double)cyc + phid, w = 2 * PI * f * (double)n / fs;
                 x[j] = c.re * cos(th + w) - c.im * sin(th + w);
             }
@@ -140,7 +140,7 @@ static void mixer_cic_exact_response(void **st)
             y = mmg_frontend_block_end(&fe, &t);
             if (b >= 2) {
                 long nb = (long)b * N + N - 1;
-                long double cyc = fmodl((long double)nb * ((long double)fd / fs), 1.0L);
+                long double cyc = fmodl((long double)nb * ((long double)fd / (long double)fs), 1.0L);
                 double w = 2 * PI * f * (double)nb / fs;
                 mmg_cplx want = mmg_cmul(mmg_cmul(c, Hs), mmg_cexpi(w));
                 mmg_cplx img = mmg_cmul(mmg_cmul(mmg_cconj(c), mmg_cexpi(-2 * phid)),
@@ -248,9 +248,9 @@ static void chain_gain_compensation(void **st)
         n = (size_t)(20.0 * cfg.sample_rate_hz);
         x = malloc(n * sizeof(double));
         for (i = 0; i < n; i++) {
-            long double cd = fmodl((long double)i * ((long double)cfg.drive_freq_hz / cfg.sample_rate_hz), 1.0L);
+            long double cd = fmodl((long double)i * ((long double)cfg.drive_freq_hz / (long double)cfg.sample_rate_hz), 1.0L);
             long double cb = fmodl((long double)i * ((long double)(cfg.pump_freq_hz - 2 * cfg.drive_freq_hz) /
-                                                     cfg.sample_rate_hz), 1.0L);
+                                                     (long double)cfg.sample_rate_hz), 1.0L);
             mmg_cplx e = mmg_cexpi(2 * PI * (double)cb);
             mmg_cplx z = mmg_cadd(D, mmg_cadd(mmg_cmul(B, e), mmg_cmul(M, mmg_cconj(e))));
             x[i] = mmg_cmul(z, mmg_cexpi(2 * PI * (double)cd + cfg.drive_phase_rad)).re;

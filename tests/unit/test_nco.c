@@ -121,10 +121,10 @@ static void negative_frequency_wraps(void **st)
     assert_int_equal(mmg_nco_increment(0.37, 100000.0, &a), 0);
     assert_int_equal(mmg_nco_increment(-0.37, 100000.0, &b), 0);
     assert_true(to128(a) + to128(b) == 0);
-    assert_int_equal(mmg_nco_increment(NAN, 1.0, &a), -1);
+    assert_int_equal(mmg_nco_increment((double)NAN, 1.0, &a), -1);
     assert_int_equal(mmg_nco_increment(1.0, 0.0, &a), -1);
     assert_int_equal(mmg_nco_increment(1.0, -1.0, &a), -1);
-    assert_int_equal(mmg_nco_increment(INFINITY, 1.0, &a), -1);
+    assert_int_equal(mmg_nco_increment((double)INFINITY, 1.0, &a), -1);
     assert_int_equal(mmg_nco_increment(0.0, 1.0, &a), 0);
     assert_true(to128(a) == 0);
 }

@@ -277,13 +277,13 @@ static void errors_change_nothing(void **st)
     assert_int_equal(mmg_feed_samples_f64(h, NULL, 5), MMG_E_NULL);
     assert_int_equal(mmg_feed_samples(NULL, g_data.f32, 5), MMG_E_NULL);
     assert_int_equal(mmg_feed_samples(h, NULL, 0), MMG_OK);
-    assert_int_equal(mmg_set_position(h, NAN), MMG_E_RANGE);
+    assert_int_equal(mmg_set_position(h, (double)NAN), MMG_E_RANGE);
     assert_int_equal(mmg_set_position(h, 1e4), MMG_E_RANGE);
     assert_int_equal(mmg_set_position(h, 2.5), MMG_E_POSITIONS); /* a ninth distinct angle */
     assert_int_equal(mmg_set_position(NULL, 0.0), MMG_E_NULL);
     assert_int_equal(mmg_set_attitude(h, 0.1, 0.0), MMG_E_POSITIONS); /* would be a ninth */
     assert_int_equal(mmg_set_attitude(h, 2.0, 0.0), MMG_E_RANGE);
-    assert_int_equal(mmg_set_attitude(h, 0.0, NAN), MMG_E_RANGE);
+    assert_int_equal(mmg_set_attitude(h, 0.0, (double)NAN), MMG_E_RANGE);
     assert_int_equal(mmg_set_attitude(NULL, 0.0, 0.0), MMG_E_NULL);
     az.struct_size = 1;
     assert_int_equal(mmg_get_azimuth(h, &az), MMG_E_STRUCT_SIZE);
@@ -294,7 +294,7 @@ static void errors_change_nothing(void **st)
     assert_int_equal(mmg_load_calibration(h, NULL, 10), MMG_E_NULL);
     assert_int_equal(mmg_load_calibration(h, junk, 3), MMG_E_CAL_TRUNCATED);
     assert_int_equal(mmg_set_temperature(h, 20.0), MMG_E_NO_CALIBRATION);
-    assert_int_equal(mmg_set_temperature(h, NAN), MMG_E_RANGE);
+    assert_int_equal(mmg_set_temperature(h, (double)NAN), MMG_E_RANGE);
     assert_int_equal(mmg_read_output(h, NULL, 3, &got), MMG_E_NULL);
     assert_int_equal(mmg_read_output(h, NULL, 0, NULL), MMG_E_NULL);
     assert_memory_equal(buf, snap, fp);

@@ -83,7 +83,7 @@ static void builder_and_reader(void **st)
     assert_int_equal(mmg_set_temperature(h, 35.0), MMG_OK);
     assert_int_equal(mmg_set_temperature(h, 35.0001), MMG_E_TEMPERATURE);
     assert_int_equal(mmg_set_temperature(h, 14.9), MMG_E_TEMPERATURE);
-    assert_int_equal(mmg_set_temperature(h, NAN), MMG_E_RANGE);
+    assert_int_equal(mmg_set_temperature(h, (double)NAN), MMG_E_RANGE);
     mmg_destroy(h);
     /* a table for another pump frequency is refused */
     c.pump_freq_hz = 4000.6;
