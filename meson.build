@@ -36,6 +36,7 @@ else
   subdir('tools')
   if get_option('tests')
     subdir('tests')
+    subdir('tests/target') # the target test program, built for the host too
   endif
   subdir('fuzz')
   subdir('bindings')

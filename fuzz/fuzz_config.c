@@ -55,12 +55,6 @@ static void set_d(mmg_config *c, size_t off, double v) { memcpy((unsigned char *
 
 static void set_i(mmg_config *c, size_t off, int v) { memcpy((unsigned char *)c + off, &v, sizeof(v)); }
 
-static int get_i(const mmg_config *c, size_t off)
-{
-    int v;
-    memcpy(&v, (const unsigned char *)c + off, sizeof(v));
-    return v;
-}
 
 static void edit(mmg_config *c, fz *f)
 {
@@ -216,12 +210,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FZ_CHECK(memcmp(&a0, &a1, sizeof(a0)) == 0, "chunked feed differs");
         /* the old azimuth layout is filled only up to its size */
         {
-            mmg_azimuth *old = malloc(AZ_V0);
+            /* exactly the old size: ASan sees a write past it */
+            unsigned char *old = malloc(AZ_V0);
+            size_t sz = AZ_V0;
             FZ_CHECK(old != NULL, "oom");
             memset(old, 0, AZ_V0);
-            old->struct_size = AZ_V0;
-            FZ_CHECK(mmg_get_azimuth(h, old) == MMG_OK, "get_azimuth (old layout)");
-            FZ_CHECK(memcmp((char *)old + sizeof(size_t), (char *)&a0 + sizeof(size_t),
+            memcpy(old, &sz, sizeof(sz));
+            FZ_CHECK(mmg_get_azimuth(h, (mmg_azimuth *)(void *)old) == MMG_OK, "get_azimuth (old layout)");
+            FZ_CHECK(memcmp(old + sizeof(size_t), (unsigned char *)&a0 + sizeof(size_t),
                             AZ_V0 - sizeof(size_t)) == 0,
                      "old-layout prefix differs");
             free(old);

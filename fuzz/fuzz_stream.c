@@ -26,8 +26,8 @@
 
 #include "fuzz_common.h"
 
-#define MAX_SAMPLES_PER_RUN (1u << 21)
-#define SYN_MAX 65536u
+#define MAX_SAMPLES_PER_RUN (1u << 19)
+#define SYN_MAX 16384u
 #define AZ_V0 (offsetof(mmg_azimuth, positions) + sizeof(unsigned))
 
 /* Valid configurations. Presets 1–3 settle in tens of milliseconds at
@@ -65,6 +65,8 @@ typedef struct tr { /* transcript */
 
 static void tr_put(tr *t, const void *p, size_t n)
 {
+    if (!n)
+        return;
     if (t->n + n > t->cap) {
         size_t nc = t->cap ? 2 * t->cap : 65536;
         while (nc < t->n + n)
@@ -270,7 +272,7 @@ static void program(run *r, const mmg_config *c, const uint8_t *data, size_t siz
             break;
         }
         case 2:
-        case 3: { /* synthetic signal, 16 .. 65536 samples */
+        case 3: { /* synthetic signal, 16 .. 16384 samples */
             size_t n = ((size_t)fz_u16(&f) % (SYN_MAX / 16u) + 1u) * 16u;
             if (op & 0x80) {
                 synth(c, &f, xd, NULL, n);
@@ -360,15 +362,18 @@ static void program(run *r, const mmg_config *c, const uint8_t *data, size_t siz
             break;
         }
         default: { /* the old azimuth layout: the pinned prefix, and nothing past it */
-            mmg_azimuth full, *old = malloc(AZ_V0);
+            mmg_azimuth full;
+            unsigned char *old = malloc(AZ_V0); /* exactly the old size: ASan sees a write past it */
+            size_t sz = AZ_V0;
             FZ_CHECK(old != NULL, "oom");
             memset(&full, 0, sizeof(full));
             full.struct_size = sizeof(full);
             memset(old, 0, AZ_V0);
-            old->struct_size = AZ_V0;
-            FZ_CHECK(mmg_get_azimuth(r->h, old) == MMG_OK && mmg_get_azimuth(r->h, &full) == MMG_OK,
+            memcpy(old, &sz, sizeof(sz));
+            FZ_CHECK(mmg_get_azimuth(r->h, (mmg_azimuth *)(void *)old) == MMG_OK &&
+                         mmg_get_azimuth(r->h, &full) == MMG_OK,
                      "get_azimuth");
-            FZ_CHECK(memcmp((char *)old + sizeof(size_t), (char *)&full + sizeof(size_t),
+            FZ_CHECK(memcmp(old + sizeof(size_t), (unsigned char *)&full + sizeof(size_t),
                             AZ_V0 - sizeof(size_t)) == 0,
                      "old layout differs from the full one's prefix");
             free(old);

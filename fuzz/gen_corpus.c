@@ -175,7 +175,7 @@ static void synth(out *o, unsigned n16, int f64_, int amp, unsigned beat, unsign
                   unsigned dens, uint64_t seed)
 {
     u8(o, f64_ ? 0x82u : 0x02u);
-    u16(o, n16 - 1u); /* n = n16·16 samples */
+    u16(o, n16 - 1u); /* n = n16·16 samples, n16 <= 1024 */
     u8(o, (unsigned)(amp & 0xff));
     u8(o, beat);
     u8(o, noise);
@@ -199,11 +199,11 @@ static void stream_seeds(void)
     u8(&o, 1);
     synth(&o, 512, 0, 0, 128, 16, 0, 1);
     u8(&o, OP_GET);
-    synth(&o, 4096, 0, 0, 128, 16, 0, 2);
+    synth(&o, 1024, 0, 0, 128, 16, 0, 2);
     u8(&o, OP_GET);
     u8(&o, OP_POS);
     u8(&o, 1); /* π/2 */
-    synth(&o, 4096, 0, 0, 128, 16, 0, 3);
+    synth(&o, 1024, 0, 0, 128, 16, 0, 3);
     u8(&o, OP_GET);
     u8(&o, OP_OLD);
     save("stream", "two_positions", &o);
@@ -217,11 +217,11 @@ static void stream_seeds(void)
     u8(&o, OP_ATT);
     u8(&o, 1);
     u8(&o, 2);
-    synth(&o, 2048, 1, 8, 200, 8, 0, 5);
+    synth(&o, 1024, 1, 8, 200, 8, 0, 5);
     u8(&o, OP_RING);
     u8(&o, 5);
     u8(&o, OP_RESET);
-    synth(&o, 2048, 0, -8, 200, 8, 3, 6);
+    synth(&o, 1024, 0, -8, 200, 8, 3, 6);
     u8(&o, OP_GET);
     save("stream", "ring_reset", &o);
 
@@ -268,9 +268,10 @@ static void stream_seeds(void)
     u8(&o, 0);
     save("stream", "positions", &o);
 
-    o.n = 0; /* the default profile: still settling after 0.65 s */
+    o.n = 0; /* the default profile: still settling after 0.66 s */
     u8(&o, 0);
-    synth(&o, 4096, 0, 0, 128, 16, 0, 8);
+    for (k = 0; k < 4; k++)
+        synth(&o, 1024, 0, 0, 128, 16, 0, (uint64_t)(20 + k));
     u8(&o, OP_GET);
     save("stream", "default_settling", &o);
 }

@@ -22,6 +22,7 @@ runtime_sources = files(
   'core/config.c',
   'core/error.c',
   'core/handle.c',
+  'core/heap.c',
   'core/stream.c',
   'core/azimuth.c',
   'core/calibration.c',

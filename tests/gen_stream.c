@@ -159,6 +159,36 @@ static int define(const char *name, stream_info *s)
         s->drift_hz_per_s = 0.2 / 60.0;
         s->drift_step_s = 0.1;
         seconds(s, 60.0);
+    } else if (strncmp(name, "cal_", 4) == 0) {
+        /* calibration runs of a device whose φp, m and f0 are off nominal
+         * (DESIGN error budget: +0.02 rad, +3 %, +0.2 Hz), Q and scale off too:
+         * cal_on  — pump on, rate table at −R, 0, +R (R = 100 ω_E), 20 s each
+         * cal_off — pump off, −R, +R, 20 s each
+         * cal_use — the same device at heading 5°, level, 60 s */
+        double R = 100.0 * WE;
+        base(s, name);
+        s->p.dev.sense_freq_hz = 2000.2;
+        s->p.dev.sense_q = 990.0;
+        s->p.dev.pump_depth = 0.00103;
+        s->p.dev.pump_phase_rad = 0.02;
+        s->p.dev.scale_factor = 100.5;
+        if (strcmp(name, "cal_use") == 0) {
+            s->p.heading = 5.0 * DEG;
+            seconds(s, 60.0);
+        } else {
+            int on = strcmp(name, "cal_on") == 0, k;
+            double rates[3] = {-R, on ? 0.0 : R, R};
+            int nseg = on ? 3 : 2;
+            for (k = 0; k < nseg; k++) {
+                s->ev[k].at = (uint64_t)(k * 20.0 * s->p.dev.sample_rate_hz);
+                s->ev[k].kind = 1;
+                s->ev[k].rate = rates[k];
+                s->ev[k].pump_on = on;
+            }
+            s->nev = nseg;
+            s->p.rate_override = rates[0];
+            seconds(s, nseg * 20.0);
+        }
     } else if (strcmp(name, "short") == 0) { /* small stream for stream-semantics tests */
         base(s, name);
         s->p.heading = 15.0 * DEG;
@@ -198,6 +228,13 @@ int main(int argc, char **argv)
     }
     for (e = 0; i < s.n;) {
         uint64_t next = s.n;
+        if (e < s.nev && s.ev[e].at == i && s.ev[e].kind == 1) {
+            if (i == 0 && !s.ev[e].pump_on) /* start pump-off runs in their own steady state */
+                synth_set_pump(&g, 0.0);
+            synth_set_rate(&g, s.ev[e].rate);
+            e++;
+            continue;
+        }
         if (e < s.nev && s.ev[e].at == i) {
             if (s.ev[e].attitude)
                 synth_set_attitude(&g, s.ev[e].roll, s.ev[e].pitch);
@@ -214,7 +251,7 @@ int main(int argc, char **argv)
     {
         /* CRLB over the first position's samples */
         uint64_t n1 = s.nev > 1 ? s.ev[1].at : s.n;
-        if (s.p.sigma > 0.0) {
+        if (s.p.sigma > 0.0 && !isfinite(s.p.rate_override)) {
             s.crlb_model = synth_crlb_heading(&s.p, n1, 4);
             s.crlb_known = synth_crlb_heading(&s.p, n1, 2);
         }

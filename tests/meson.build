@@ -24,7 +24,7 @@ stream_dir = get_option('test_streams')
 foreach s : ['single60', 'mc1', 'mc2', 'mc3', 'mc4', 'mc5', 'mc6', 'mc7', 'mc8', 'largeq',
              'largeq_clean', 'four', 'two', 'two_bias', 'maytag', 'fb5', 'fb10', 'detuned',
              'south', 'tilt', 'four_tilt', 'cleanm80', 'cleanm30', 'clean0', 'clean45', 'clean85',
-             'drift', 'short']
+             'drift', 'cal_on', 'cal_off', 'cal_use', 'short']
   if stream_dir != ''
     # sanitizer/valgrind builds reuse the streams of the plain build
     e2e_streams += stream_dir / s + '.stream'
@@ -92,4 +92,8 @@ test('install + pkg-config', sh,
 
 test('table', executable('test_table', 'unit/test_table.c', include_directories : test_inc,
     link_with : stream_io_lib, dependencies : test_deps + [synth_dep, mmg_cal_internal_dep]),
+  args : [e2e_streams], suite : 'unit', timeout : 300)
+
+test('fit', executable('test_fit', 'unit/test_fit.c', include_directories : test_inc,
+    link_with : stream_io_lib, dependencies : test_deps + [synth_dep, mmg_cal_dep]),
   args : [e2e_streams], suite : 'unit', timeout : 300)

@@ -194,6 +194,124 @@ MMG_API int mmg_cal_table_check(const void *blob, size_t len, mmg_cal_table_info
  */
 MMG_API int mmg_cal_table_point(const void *blob, size_t len, unsigned i, mmg_cal_point *out);
 
+/** @name Parameter identification from recordings
+ *  @{ */
+/** Number of plant parameters mmg_cal_fit() identifies (f0, Q, m, φ_p, scale). */
+#define MMG_CAL_NPARAMS 5
+/** Bit of mmg_cal_fit_result::unidentified for the sense frequency. */
+#define MMG_CAL_P_F0 0x01u
+/** ... for the quality factor. */
+#define MMG_CAL_P_Q 0x02u
+/** ... for the pump depth. */
+#define MMG_CAL_P_M 0x04u
+/** ... for the pump phase. */
+#define MMG_CAL_P_PHASE 0x08u
+/** ... for the scale factor. */
+#define MMG_CAL_P_SCALE 0x10u
+/** @} */
+
+/**
+ * @brief A stretch of a recording under known, constant conditions.
+ */
+typedef struct mmg_cal_segment {
+    /** First sample of the segment (index into the run). */
+    size_t first;
+    /** Number of samples; the start is discarded as settling (filter and plant transients). */
+    size_t count;
+    /** Known sense-axis rate Φ̇y during the segment (rate table plus Earth component), rad/s. */
+    double rate_rad_s;
+    /** 1: pump at the configuration's depth and phase; 0: pump off (m = 0). */
+    int pump_on;
+} mmg_cal_segment;
+
+/**
+ * @brief One recording for mmg_cal_fit(): samples on the configuration's
+ *        sample clock (sample 0 at t = 0) and its segments.
+ */
+typedef struct mmg_cal_run {
+    /** sizeof(mmg_cal_run) as the caller knows it. */
+    size_t struct_size;
+    /** Samples (single precision), or NULL when samples_f64 is given. */
+    const float *samples_f32;
+    /** Samples (double precision), or NULL when samples_f32 is given. */
+    const double *samples_f64;
+    /** Number of samples. */
+    size_t n;
+    /** Segments (within [0, n), in any order, non-overlapping). */
+    const mmg_cal_segment *segments;
+    /** Number of segments, >= 1. */
+    size_t nsegments;
+} mmg_cal_run;
+
+/**
+ * @brief Result of mmg_cal_fit().
+ */
+typedef struct mmg_cal_fit_result {
+    /** sizeof(mmg_cal_fit_result) as the caller knows it. */
+    size_t struct_size;
+    /** Estimated sense frequency, Hz. */
+    double f0_hz;
+    /** Estimated quality factor. */
+    double q;
+    /** Estimated pump depth. */
+    double pump_depth;
+    /** Estimated pump phase, rad. */
+    double pump_phase_rad;
+    /** Estimated scale factor, output units per rad/s. */
+    double scale;
+    /** 1-σ of (f0, Q, m, φ_p, scale), same units, inflated by √(χ²/dof) when that exceeds 1. */
+    double sigma[MMG_CAL_NPARAMS];
+    /** Covariance of (f0, Q, m, φ_p, scale). */
+    double cov[MMG_CAL_NPARAMS][MMG_CAL_NPARAMS];
+    /** Estimated quadrature, rate-equivalent rad/s. */
+    double quadrature_rad_s;
+    /** Estimated constant rate offset (mechanical bias plus any unknown constant rate), rad/s. */
+    double bias_rad_s;
+    /** Estimated drive feedthrough (re, im), output units. */
+    double feedthrough[2];
+    /** 1-σ of (quadrature, bias, feedthrough re, feedthrough im). */
+    double nuisance_sigma[4];
+    /** Weighted residual sum of squares at the solution. */
+    double chi2;
+    /** Degrees of freedom (real observations minus parameters). */
+    unsigned dof;
+    /** Reciprocal condition number of the normalized Fisher matrix (0 … 1). */
+    double rcond;
+    /** Levenberg–Marquardt iterations used. */
+    int iterations;
+    /** Bit set of `MMG_CAL_P_*`: parameters the runs cannot determine. */
+    unsigned unidentified;
+    /** Human-readable reason for a failure, or which experiment is missing; empty on success. */
+    char message[256];
+} mmg_cal_fit_result;
+
+/**
+ * @brief Identify f0, Q, m, φ_p and the scale factor from recordings.
+ *
+ * Stage 1 demodulates every run with the runtime's own chain and fits each
+ * segment's DC and beat coefficients (with their noise). Stage 2 is a
+ * Levenberg–Marquardt fit of the plant parameters with Hill's exact
+ * solution as the model; quadrature, a constant rate offset and the
+ * feedthrough are fitted too (linear, by variable projection). The
+ * recommended runs are in docs/calibration.md: with the pump on at >= 2
+ * known rates and off at >= 1 known rate, all five parameters are
+ * identifiable; otherwise the call fails with MMG_E_UNIDENTIFIABLE and the
+ * message names the missing experiment.
+ * @param[in]  nominal  configuration of the recordings (rates, drive, pump
+ *                      frequency and phases) and the starting guess for the
+ *                      five parameters.
+ * @param[in]  runs     recordings.
+ * @param[in]  nruns    number of recordings, >= 1.
+ * @param[out] out      result; the caller sets out->struct_size. Filled
+ *                      (message set) also on failure.
+ * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_CONFIG (invalid
+ *         nominal configuration); #MMG_E_RANGE (segment outside its run, too
+ *         short, or overlapping); #MMG_E_UNIDENTIFIABLE; #MMG_E_NO_CONVERGENCE;
+ *         #MMG_E_INCONSISTENT (χ²/dof above 25: the runs disagree).
+ */
+MMG_API int mmg_cal_fit(const mmg_config *nominal, const mmg_cal_run *runs, size_t nruns,
+                        mmg_cal_fit_result *out);
+
 #ifdef __cplusplus
 }
 #endif

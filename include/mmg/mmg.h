@@ -85,6 +85,9 @@ extern "C" {
 #define MMG_E_CAL_MISMATCH (-25) /**< calibration blob: built for another configuration */
 #define MMG_E_NO_CALIBRATION (-26)/**< no calibration table loaded */
 #define MMG_E_TEMPERATURE (-27)  /**< temperature outside the loaded table's range */
+#define MMG_E_UNIDENTIFIABLE (-30)/**< calibration fit: the runs cannot separate the parameters (see the message) */
+#define MMG_E_NO_CONVERGENCE (-31)/**< calibration fit: the iteration diverged or left the valid range */
+#define MMG_E_INCONSISTENT (-32) /**< calibration fit: the runs contradict each other or the model */
 /** @} */
 
 /** @name Limits

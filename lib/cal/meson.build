@@ -2,6 +2,8 @@
 cal_sources = files(
   'steady.c',
   'table_build.c',
+  'fit_demod.c',
+  'fit.c',
 )
 
 cal_map = files('libmmg-cal.map')

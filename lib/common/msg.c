@@ -67,9 +67,27 @@ void mmg_msg_dbl(mmg_msg *m, double x)
         put(m, '0');
         return;
     }
+    /* decimal exponent by scaling (no log10/pow: they would pull ~6 KB of
+     * libm into firmware for the sake of error messages) */
     ax = x;
-    e = (int)floor(log10(ax));
-    mant = ax / pow(10.0, (double)e);
+    e = 0;
+    mant = ax;
+    while (mant >= 1e16) {
+        mant *= 1e-16;
+        e += 16;
+    }
+    while (mant >= 10.0) {
+        mant *= 0.1;
+        e++;
+    }
+    while (mant < 1e-16) {
+        mant *= 1e16;
+        e -= 16;
+    }
+    while (mant < 1.0) {
+        mant *= 10.0;
+        e--;
+    }
     q = (long long)floor(mant * 1e8 + 0.5); /* 9 significant digits */
     if (q >= 1000000000LL) {
         q /= 10;

@@ -220,6 +220,7 @@ MMG_API int mmg_threshold(const mmg_config *cfg, double *m_th)
 {
     mmg_config full;
     mmg_sense p;
+    double mth;
     int rc;
     if (!cfg || !m_th)
         return MMG_E_NULL;
@@ -231,6 +232,11 @@ MMG_API int mmg_threshold(const mmg_config *cfg, double *m_th)
         full.sense_freq_hz > 1e12 || full.sense_q > 1e12)
         return MMG_E_RANGE;
     mmg__config_sense(&full, &p);
-    *m_th = mmg_threshold_first_order(&p);
+    mth = mmg_threshold_first_order(&p);
+    /* subnormal frequencies pass the checks above but overflow 4/ω0 while
+     * the root underflows: inf·0 = NaN (found by fuzz/fuzz_config.c) */
+    if (!isfinite(mth))
+        return MMG_E_RANGE;
+    *m_th = mth;
     return MMG_OK;
 }

@@ -25,6 +25,9 @@ MMG_API const char *mmg_strerror(int err)
     case MMG_E_CAL_MISMATCH: return "calibration table: built for a different configuration";
     case MMG_E_NO_CALIBRATION: return "no calibration table loaded";
     case MMG_E_TEMPERATURE: return "temperature outside the calibration table";
+    case MMG_E_UNIDENTIFIABLE: return "calibration fit: parameters not identifiable from these runs";
+    case MMG_E_NO_CONVERGENCE: return "calibration fit: no convergence";
+    case MMG_E_INCONSISTENT: return "calibration fit: runs inconsistent with each other or the model";
     default: return "unknown error";
     }
 }

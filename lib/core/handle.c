@@ -1,7 +1,8 @@
-/* Handle lifecycle: footprint, create (heap or caller memory), destroy, reset. */
+/* Handle lifecycle in caller memory: footprint, create_in, reset. The heap
+ * variants live in heap.c, so that firmware which only uses caller memory
+ * never references malloc or free. */
 #include <math.h>
 #include <stdint.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "core/internal.h"
@@ -10,7 +11,8 @@
 static size_t align_up(size_t n) { return (n + (MMG_ALIGNMENT - 1)) & ~(size_t)(MMG_ALIGNMENT - 1); }
 
 /* Layout: [struct mmg][phasor table][output ring] */
-static size_t layout(const mmg_config *c, const mmg_chain *ch, size_t *table_off, size_t *ring_off)
+size_t mmg__handle_layout(const mmg_config *c, const mmg_chain *ch, size_t *table_off,
+                          size_t *ring_off)
 {
     size_t off = align_up(sizeof(struct mmg));
     *table_off = off;
@@ -29,7 +31,7 @@ MMG_API size_t mmg_footprint(const mmg_config *cfg)
         return 0;
     if (mmg__config_validate(&full, &ch, NULL, NULL, 0) != MMG_OK)
         return 0;
-    return layout(&full, &ch, &t, &r);
+    return mmg__handle_layout(&full, &ch, &t, &r);
 }
 
 static uint64_t outputs_for(double seconds, double fdec)
@@ -85,13 +87,13 @@ static void stream_reset(mmg *h)
 
 /* Build a handle in mem (already checked for size and alignment) from a
  * validated config. */
-static void build(void *mem, const mmg_config *full, const mmg_chain *ch, const mmg_plant *pl)
+void mmg__handle_build(void *mem, const mmg_config *full, const mmg_chain *ch, const mmg_plant *pl)
 {
     mmg *h = (mmg *)mem;
     mmg_u128 inc_pump, inc_beat;
     size_t table_off, ring_off;
 
-    layout(full, ch, &table_off, &ring_off);
+    mmg__handle_layout(full, ch, &table_off, &ring_off);
     memset(h, 0, sizeof(*h));
     h->magic = MMG_HANDLE_MAGIC;
     h->cfg = *full;
@@ -154,59 +156,11 @@ MMG_API int mmg_create_in(void *mem, size_t size, const mmg_config *cfg, mmg **o
     rc = mmg__config_validate(&full, &ch, &pl, NULL, 0);
     if (rc != MMG_OK)
         return rc;
-    if (size < layout(&full, &ch, &table_off, &ring_off))
+    if (size < mmg__handle_layout(&full, &ch, &table_off, &ring_off))
         return MMG_E_BUFFER;
-    build(mem, &full, &ch, &pl);
+    mmg__handle_build(mem, &full, &ch, &pl);
     *out = (mmg *)mem;
     return MMG_OK;
-}
-
-MMG_API int mmg_create(const mmg_config *cfg, mmg **out)
-{
-    mmg_config full;
-    mmg_chain ch;
-    mmg_plant pl;
-    size_t need, table_off, ring_off;
-    uintptr_t base, al;
-    void *mem;
-    int rc;
-
-    if (out)
-        *out = NULL;
-    if (!cfg || !out)
-        return MMG_E_NULL;
-    rc = mmg__config_import(cfg, &full);
-    if (rc != MMG_OK)
-        return rc;
-    rc = mmg__config_validate(&full, &ch, &pl, NULL, 0);
-    if (rc != MMG_OK)
-        return rc;
-    need = layout(&full, &ch, &table_off, &ring_off);
-    /* malloc's alignment (alignof(max_align_t)) may be 8 on 32-bit targets:
-     * over-allocate and align by hand, keeping the original pointer just
-     * below the handle. */
-    mem = malloc(need + MMG_ALIGNMENT + sizeof(void *));
-    if (!mem)
-        return MMG_E_NOMEM;
-    base = (uintptr_t)mem + sizeof(void *);
-    al = (base + (MMG_ALIGNMENT - 1)) & ~(uintptr_t)(MMG_ALIGNMENT - 1);
-    memcpy((unsigned char *)al - sizeof(void *), &mem, sizeof(void *));
-    build((void *)al, &full, &ch, &pl);
-    ((mmg *)al)->heap = 1;
-    *out = (mmg *)al;
-    return MMG_OK;
-}
-
-MMG_API void mmg_destroy(mmg *h)
-{
-    void *orig;
-    if (!h || h->magic != MMG_HANDLE_MAGIC)
-        return;
-    h->magic = 0; /* a second destroy is harmless rather than a double free */
-    if (!h->heap)
-        return;
-    memcpy(&orig, (unsigned char *)h - sizeof(void *), sizeof(void *));
-    free(orig);
 }
 
 MMG_API int mmg_reset(mmg *h)

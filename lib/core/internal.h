@@ -85,6 +85,13 @@ void mmg__config_sense(const mmg_config *c, mmg_sense *p);
  * Returns MMG_OK, MMG_E_CAL_FIELD or MMG_E_THRESHOLD. */
 int mmg__table_validate_points(const mmg_config *c, const mmg_table_view *v);
 
+/* Bytes of a handle and the offsets of its table and ring. */
+size_t mmg__handle_layout(const mmg_config *c, const mmg_chain *ch, size_t *table_off,
+                          size_t *ring_off);
+
+/* Build a handle in suitably sized and aligned memory from a validated config. */
+void mmg__handle_build(void *mem, const mmg_config *full, const mmg_chain *ch, const mmg_plant *pl);
+
 /* Recompute the estimator context after the plant changed. */
 void mmg__handle_set_plant(mmg *h, const mmg_plant *plant);
 

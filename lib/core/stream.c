@@ -75,17 +75,31 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
         h->ephasor = mmg_cmul(h->ephasor, h->estep);
 }
 
-#define FEED_BODY(RUN)                                                                  \
+/* Whole blocks go through the front end's vectorized block path; a block
+ * split across calls goes sample by sample (bit-identical either way). */
+#define FEED_BODY(RUN, BLOCK)                                                           \
     const int nblk = h->fe.n;                                                           \
-    if (!h || (!s && n))                                                                \
+    if (!s && n)                                                                        \
         return MMG_E_NULL;                                                              \
+    h->samples += n;                                                                    \
     while (n) {                                                                         \
         size_t k = (size_t)(nblk - h->fe.j);                                            \
         size_t bad;                                                                     \
+        if (k == (size_t)nblk && n >= k) {                                              \
+            do {                                                                        \
+                int tainted;                                                            \
+                mmg_cplx y;                                                             \
+                bad = BLOCK(&h->fe, s, &y, &tainted);                                   \
+                h->rejected += bad;                                                     \
+                s += k;                                                                 \
+                n -= k;                                                                 \
+                emit_output(h, y, tainted);                                             \
+            } while (n >= k);                                                           \
+            continue;                                                                   \
+        }                                                                               \
         if (k > n)                                                                      \
             k = n;                                                                      \
         bad = RUN(&h->fe, s, k);                                                        \
-        h->samples += k;                                                                \
         h->rejected += bad;                                                             \
         s += k;                                                                         \
         n -= k;                                                                         \
@@ -102,7 +116,7 @@ MMG_API int mmg_feed_samples(mmg *h, const float *s, size_t n)
     if (!h)
         return MMG_E_NULL;
     {
-        FEED_BODY(mmg_frontend_run_f32);
+        FEED_BODY(mmg_frontend_run_f32, mmg_frontend_block_f32);
     }
 }
 
@@ -111,7 +125,7 @@ MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n)
     if (!h)
         return MMG_E_NULL;
     {
-        FEED_BODY(mmg_frontend_run_f64);
+        FEED_BODY(mmg_frontend_run_f64, mmg_frontend_block_f64);
     }
 }
 

@@ -1,11 +1,11 @@
 /* Mixer fused with a decimating third-order CIC (boxcar³) filter.
  *
- * Per input sample x_n the front end accumulates, for the current block of
- * N samples (block-local index j), the moments M_k = Σ_j j^k·x_j·p_j with
- * p_j = e^{−i 2π frac(j·f_d/f_s)} from a table. At the end of block b the
- * block's contribution to the CIC3 outputs y_b, y_{b+1}, y_{b+2} is a fixed
- * quadratic combination of the moments, rotated by the exact block anchor
- * e^{−i(2π frac(bN·f_d/f_s) + φ_d)}. The output
+ * For the current block of N samples (block-local index j) the front end
+ * needs the moments M_k = Σ_j j^k·u_j, k = 0, 1, 2, of the mixed samples
+ * u_j = x_j·p_j, p_j = e^{−i 2π frac(j·f_d/f_s)} from a table. At the end
+ * of block b the block's contribution to the CIC3 outputs y_b, y_{b+1},
+ * y_{b+2} is a fixed quadratic combination of the moments, rotated by the
+ * exact block anchor e^{−i(2π frac(bN·f_d/f_s) + φ_d)}. The output
  *     y_b = Σ_i h_i · 2 x_{bN+N−1−i} e^{−iθ_{bN+N−1−i}},  h = boxcar_N³ / N³,
  * i.e. the demodulated stream 2 s e^{−iθ} through the CIC3, sampled at
  * t_b = (bN + N − 1)/f_s. Its response is exactly
@@ -13,9 +13,29 @@
  * which has third-order nulls at every multiple of f_s/N: whatever aliases
  * into the passband on decimation is suppressed to (δf·N/f_s)³.
  *
- * Sums are kept in 4 lanes by j mod 4 and folded in a fixed order at the
- * block end, so a vectorized full-block loop and the scalar per-sample loop
- * give bit-identical results, whatever the chunking of the input. */
+ * How the moments are accumulated (two multiplications and six additions
+ * per sample, no per-sample weights): the block is cut into G = ⌈N/4⌉
+ * groups of 4 consecutive samples, lane l = j mod 4, group m = j div 4.
+ * Each lane runs three cascaded integrators over its samples,
+ *     A += u,  B += A,  C += B      (complex; re and im separately),
+ * so that after the G steps of a block, with r = G − m,
+ *     A_l = Σ u,  B_l = Σ r·u,  C_l = Σ r(r+1)/2·u.
+ * A lane with no sample in the last (partial) group takes a step with
+ * u = +0. Since j = 4G + l − 4r, the block end folds the 4 lanes, in a
+ * fixed order, into the moments exactly (integer coefficients):
+ *     M0 = ΣA,  M1 = 4G·ΣA + Σl·A − 4ΣB,
+ *     M2 = 16G²ΣA + 8G·Σl·A + Σl²·A − (32G+16)ΣB − 8Σl·B + 32ΣC.
+ * Every lane sees the same operations in the same order whether its
+ * samples come through the per-sample loop (any chunking) or through the
+ * full-block loop, which runs the 4 lanes side by side and which gcc and
+ * clang vectorize from plain C: the results are bit-identical.
+ *
+ * Input rules: non-finite samples and |x| > 1e30 are skipped (counted,
+ * and the block is marked as missing). Subnormal doubles (|x| < 2^-1022,
+ * possible only through the f64 entry) are taken as 0: their products
+ * would be subnormal, which x86 cores compute ~100x slower, and no float
+ * value is a subnormal double, so f32 and f64 input of the same values
+ * still give the same bits. */
 #ifndef MMG_DSP_FRONTEND_H
 #define MMG_DSP_FRONTEND_H
 
@@ -33,21 +53,21 @@ typedef struct mmg_frontend {
     int j;                          /* samples already in the current block */
     int missing;                    /* the current block lost a sample */
     unsigned taint;                 /* bit k: output b+k contains a lost sample */
-    double acc[6][MMG_FE_LANES];    /* M0re M0im M1re M1im M2re M2im per lane */
+    double acc[6][MMG_FE_LANES];    /* Are Aim Bre Bim Cre Cim per lane (per-sample path) */
     mmg_cplx pend1, pend2;          /* partial outputs b+1 and b+2 */
     mmg_cplx anchor, anchor_step;
     mmg_u128 blk_phase, blk_inc;    /* exact phase at the block start; N·inc */
     uint64_t block;                 /* index b of the current block */
     double phi_d;
     double w[3][3];                 /* CIC segment weights as polynomials in j, with 2/N³ */
-    const double *pc, *ps;          /* N entries each: cos and sin parts of p_j */
+    const double *pc, *ps;          /* cos and sin parts of p_j: 4⌈N/4⌉ entries each, 0 past N */
 } mmg_frontend;
 
-/* Bytes of table memory needed for decimation n (2n doubles). */
+/* Bytes of table memory needed for decimation n (8⌈n/4⌉ doubles). */
 size_t mmg_frontend_table_bytes(int n);
 
-/* Fill the phasor table (2n doubles at `table`) and initialise `fe`.
- * inc is the drive NCO increment. */
+/* Fill the phasor table at `table` (16-byte aligned, mmg_frontend_table_bytes(n)
+ * bytes) and initialise `fe`. inc is the drive NCO increment. */
 void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, double *table);
 
 /* Back to sample 0 (tables are kept). */
@@ -57,11 +77,18 @@ void mmg_frontend_reset(mmg_frontend *fe);
  * Advances to block b+1. */
 mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted);
 
-/* Accumulate k samples starting at block-local index fe->j (j + k <= n).
- * Non-finite samples and |x| > 1e30 are skipped and returned as a count;
- * they mark the block as missing. */
+/* Accumulate k samples starting at block-local index fe->j (j + k <= n),
+ * one at a time (the scalar path). Rejected samples are returned as a
+ * count; they mark the block as missing. */
 size_t mmg_frontend_run_f32(mmg_frontend *fe, const float *x, size_t k);
 size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k);
+
+/* A whole block (fe->j must be 0): the n samples at x, then the block end.
+ * Bit-identical to run + block_end; vectorized when every sample is
+ * finite and |x| <= 1e30, else it falls back to the scalar path. Stores
+ * y_b and its taint, returns the rejected count. */
+size_t mmg_frontend_block_f32(mmg_frontend *fe, const float *x, mmg_cplx *y, int *tainted);
+size_t mmg_frontend_block_f64(mmg_frontend *fe, const double *x, mmg_cplx *y, int *tainted);
 
 /* The CIC3 response H_cic(f) at baseband frequency f, Hz. */
 mmg_cplx mmg_cic3_response(int n, double f, double fs);

@@ -220,12 +220,12 @@ int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_para
 {
     mmg_sim_lin *L = &s->lin, nl;
     const mmg_sim_model *omd = &s->md;
-    double xo, xdo, xn, xdn, ah_dot;
+    double xo, xdo, xn, xdn, vh;
     int rc;
 
     /* old particular solution and drive at the current sample */
     particular(s, L, omd, &xo, &xdo);
-    ah_dot = L->xh[1] * omd->sa.w0;
+    vh = L->xh[1];
 
     nl = *L;
     rc = build(&nl, nmd, np, s->h, np->plant);
@@ -252,8 +252,11 @@ int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_para
     }
     *L = nl;
     particular(s, L, nmd, &xn, &xdn);
+    /* α_h and α_h' continue; the stored velocity is scaled by ω0 */
+    if (nmd->sa.w0 != omd->sa.w0)
+        vh *= omd->sa.w0 / nmd->sa.w0;
     L->xh[0] += xo - xn;
-    L->xh[1] = (ah_dot + xdo - xdn) / nmd->sa.w0;
+    L->xh[1] = vh + (xdo - xdn) / nmd->sa.w0;
     if (xo != xn || xdo != xdn || nmd->force_gain > 0.0)
         L->h_on = 1;
     set_h_threshold(L);

@@ -289,13 +289,27 @@ static void config_message_buffer(void **st)
     c.struct_size = 0;
     assert_int_equal(mmg_config_check(&c, msg, sizeof(msg)), MMG_E_STRUCT_SIZE);
     assert_int_equal(strlen(msg), sizeof(msg) - 1); /* truncated, terminated */
+    {
+        /* the reason prints the value; a subnormal one must print too (the
+         * old formatter divided by 10^-324 = 0: undefined, UBSan aborts) */
+        char big[200];
+        mmg_config_init(&c);
+        c.target_sigma_rad = -DBL_TRUE_MIN;
+        assert_int_equal(mmg_config_check(&c, big, sizeof(big)), MMG_E_CONFIG);
+        if (!strstr(big, "e-324")) {
+            print_error("message \"%s\" does not show the value\n", big);
+            fail();
+        }
+    }
 }
 
 /* ---- struct_size: older, smaller structs accepted; larger unknown refused */
 
 static void struct_size_config(void **st)
 {
-    mmg_config c, *old;
+    mmg_config c;
+    unsigned char *old;
+    size_t v0 = CFG_V0;
     mmg *h = NULL;
     double m1, m2;
     size_t fp_default;
@@ -312,17 +326,19 @@ static void struct_size_config(void **st)
     old = malloc(CFG_V0);
     assert_non_null(old);
     memcpy(old, &c, CFG_V0);
-    old->struct_size = CFG_V0;
-    assert_int_equal(mmg_config_check(old, NULL, 0), MMG_OK);
-    assert_int_equal(mmg_footprint(old), fp_default); /* ring/filter fields took their defaults */
-    assert_int_equal(mmg_threshold(old, &m2), MMG_OK);
+    memcpy(old, &v0, sizeof(v0));
+#define OLD ((const mmg_config *)(const void *)old)
+    assert_int_equal(mmg_config_check(OLD, NULL, 0), MMG_OK);
+    assert_int_equal(mmg_footprint(OLD), fp_default); /* ring/filter fields took their defaults */
+    assert_int_equal(mmg_threshold(OLD, &m2), MMG_OK);
     assert_true(m1 == m2);
-    assert_int_equal(mmg_create(old, &h), MMG_OK);
+    assert_int_equal(mmg_create(OLD, &h), MMG_OK);
     mmg_destroy(h);
     {
         mmg_cal_model m;
-        assert_int_equal(mmg_cal_model_init(old, &m), MMG_OK);
+        assert_int_equal(mmg_cal_model_init(OLD, &m), MMG_OK);
     }
+#undef OLD
     free(old);
 
     c.output_ring = 1000; /* garbage past the old prefix in a full-size struct: ignored */
@@ -688,6 +704,11 @@ static void version_strerror_threshold(void **st)
     mmg_config_init(&c);
     c.sense_freq_hz = 1e13;
     assert_int_equal(mmg_threshold(&c, &mth), MMG_E_RANGE);
+    mmg_config_init(&c); /* subnormal frequencies: m_th would be inf·0 = NaN */
+    c.sense_freq_hz = 3.5e-310;
+    c.pump_freq_hz = 3.4e-310;
+    c.sense_q = 2.6e8;
+    assert_int_equal(mmg_threshold(&c, &mth), MMG_E_RANGE);
     assert_true(mth == -1.0); /* untouched on failure */
     /* only sense and pump fields are read: an invalid config elsewhere is fine */
     mmg_config_init(&c);
@@ -757,7 +778,7 @@ static void cal_table_inputs(void **st)
         m.q[2] = (double)NAN; /* a non-finite model value at a grid point */
         assert_int_equal(mmg_cal_table_build(&c, &m, buf, sizeof(buf), &len), MMG_E_CONFIG);
         assert_int_equal(mmg_cal_model_init(&c, &m), MMG_OK);
-        m.q[1] = -100.0; /* Q(−40 °C) = 7500 fine, Q(85 °C) = −5000: invalid point */
+        m.q[1] = 100.0; /* Q(−40 °C) = 1000 − 100·65 < 1: an invalid grid point */
         assert_int_equal(mmg_cal_table_build(&c, &m, buf, sizeof(buf), &len), MMG_E_CONFIG);
         /* tabulated: NULL arrays, one point, repeated temperature */
         assert_int_equal(mmg_cal_model_init(&c, &m), MMG_OK);

@@ -6,6 +6,7 @@
  * normally it checks determinism; under ThreadSanitizer
  * (tools/ci/50-tsan.sh) any data race in the library fails the test
  * (TSan exits non-zero). */
+#define _POSIX_C_SOURCE 200809L /* pthread barriers */
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>

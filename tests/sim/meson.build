@@ -3,9 +3,14 @@
 sim_test_inc = include_directories('../support')
 sim_test_args = cc.get_supported_arguments(['-fcx-limited-range'])
 
-foreach t : ['eq7', 'eq4', 'eq3']
+foreach t : ['rng', 'eq7', 'eq4', 'eq3', 'noise', 'api']
   test('sim ' + t, executable('test_sim_' + t, 'test_sim_' + t + '.c',
       include_directories : sim_test_inc, c_args : sim_test_args,
       dependencies : [cmocka_dep, mmg_cal_internal_dep, synth_dep]),
     suite : 'sim', timeout : 120)
 endforeach
+
+# end to end through the public shared libraries
+test('sim runtime', executable('test_sim_runtime', 'test_sim_runtime.c',
+    include_directories : sim_test_inc, dependencies : [cmocka_dep, mmg_cal_dep]),
+  suite : 'sim', timeout : 120)

@@ -85,46 +85,59 @@ static void reduces_to_eq4(void **st)
 }
 
 /* Gyroscopic terms do no work: with equal inertias (no centrifugal terms),
- * no pump, constant rates and all Q at 1e9, the energy
+ * no pump and constant rates, the energy
  *   E = ½Σ J(θ̇² + ω²θ²) over α, β, γ (physical angles α = a/G_p, β = b/G_p,
  *   γ = γ0 g)
- * is conserved but for the drive torque and the dampings, which exchange
- * at most 2·(a_α + a_β + a_γ)·T·E = 8e-7·E over T = 0.02 s. A coupling of
- * the wrong sign or scale would change E at a rate ~|Φ̇|·E, i.e. by ~0.1·E
- * here. Bound 2e-6 relative. */
+ * changes only by the dampings and the drive torque:
+ *   dE/dt = −Σ 2a_i J θ̇_i² + M_γ γ̇.
+ * E plus the integral of that loss (trapezoid rule over the samples; its
+ * error on the 2Ω ripple of the loss is ~(2Ωh)²/12 of one ripple period's
+ * integral, a/Ω·E: 3e-10·E) must stay constant. All Q are 1e7, so the loss
+ * is visible (2aT = 2.5e-5 over T = 0.02 s) and the trapezoid error small.
+ * A coupling of the wrong sign or scale would change E at a rate ~|Φ̇|·E,
+ * i.e. by ~0.1·E here. Bound 2e-9. */
 static void gyroscopic_energy(void **st)
 {
     mmg_sim_params p = eq3_params();
     mmg_sim *s;
-    double e0 = 0.0, emax = 0.0, *y;
+    double e0 = 0.0, emax = 0.0, loss = 0.0, prev = 0.0, y, h, lost_total = 0.0;
     size_t N = 2000, i;
     (void)st;
     p.device.pump_depth = 0.0;
-    p.device.sense_q = 1e9;
-    p.drive_q = 1e9;
+    p.device.sense_q = 1e7;
+    p.drive_q = 1e7;
     p.quadrature_rad_s = 0.0;
     p.base_rate[0] = 3.0;
     p.base_rate[1] = -4.0;
     p.base_rate[2] = 5.0;
     p.start_at_rest = 0;
     assert_int_equal(mmg_sim_create(&p, &s), MMG_OK);
-    y = malloc(sizeof(double));
+    h = 1.0 / p.device.sample_rate_hz;
     for (i = 0; i <= N; i++) {
         const double *x = s->e3.y;
         double G = s->e3.G, g0 = s->e3.gam0;
-        double wa = s->md.sa.w0, wb = s->md.sb.w0, W = s->md.wd;
+        double wa = s->md.sa.w0, wb = s->md.sb.w0, W = s->md.wd, aa = s->md.sa.a,
+               ab = s->md.sb.a, ag = s->md.a_g;
         double al = x[0] / G, ald = x[1] / G, be = x[2] / G, bed = x[3] / G;
         double ga = g0 * x[4], gad = g0 * x[5];
+        double t = (double)i * h;
+        double M = -2.0 * ag * W * sin(W * t + p.device.drive_phase_rad) * g0; /* torque / C */
         double E = 0.5 * (ald * ald + wa * wa * al * al + bed * bed + wb * wb * be * be + gad * gad +
                           W * W * ga * ga);
+        double rate = 2.0 * aa * ald * ald + 2.0 * ab * bed * bed + 2.0 * ag * gad * gad - M * gad;
         if (i == 0)
             e0 = E;
-        emax = fmax(emax, fabs(E - e0) / e0);
-        mmg_sim_generate(s, y, 10);
+        else
+            loss += 0.5 * h * (prev + rate);
+        prev = rate;
+        emax = fmax(emax, fabs(E + loss - e0) / e0);
+        lost_total = loss / e0;
+        mmg_sim_generate(s, &y, 1);
     }
-    print_message("eq3 energy drift with |Φ̇| = 7 rad/s: %.3e relative\n", emax);
-    CHECK_LE(emax, 2e-6);
-    free(y);
+    print_message("eq3 energy balance with |Φ̇| = 7 rad/s: %.3e relative (dissipated %.2e)\n", emax,
+                  lost_total);
+    CHECK_LE(emax, 2e-9);
+    assert_true(lost_total > 1e-5); /* the balance is not trivially satisfied */
     mmg_sim_destroy(s);
 }
 

@@ -21,7 +21,7 @@ static mmg_sim_params eq4_params(void)
 /* γ/γ0 of the drive from rest, sample by sample (mmg_sim_truth::drive),
  * against the exact solution of g'' + 2a_γ g' + Ω² g = −2a_γΩ sin(Ωt + φd),
  * g(0) = g'(0) = 0:
- *   g = cos(Ωt+φd) − e^{−a_γ t}[cos φd cos ω_d t + (Ω sin φd − a_γ cos φd)/ω_d · sin ω_d t]
+ *   g = cos(Ωt+φd) − e^{−a_γ t}[cos φd cos ω_d t − (Ω sin φd − a_γ cos φd)/ω_d · sin ω_d t]
  * (bound 1e-12: phasor recurrences and the re-anchored e^{−a_γ t}), and
  * against the paper's (5), g ≈ (1 − e^{−a_γ t}) cos Ωt for φd = 0, which
  * drops the a_γ/ω_d sin term (5e-4 at Q_γ = 1000) and the frequency shift
@@ -51,7 +51,7 @@ static void drive_startup_transient(void **st)
             double ph = 2.0 * PI * (double)cyc;
             assert_int_equal(mmg_sim_generate(s, &y, 1), MMG_OK);
             assert_int_equal(mmg_sim_get_truth(s, &tr), MMG_OK);
-            ex = cos(ph + phd) - exp(-ag * t) * (cos(phd) * cos(wdd * t) +
+            ex = cos(ph + phd) - exp(-ag * t) * (cos(phd) * cos(wdd * t) -
                                                (W * sin(phd) - ag * cos(phd)) / wdd * sin(wdd * t));
             e_exact = fmax(e_exact, fabs(tr.drive - ex));
             if (c == 0) {
@@ -118,10 +118,12 @@ static void eq4_vs_rk4(void **st)
     mmg_sim_destroy(s);
 }
 
-/* Once the drive and sense transients have decayed (8 s: e^{−50} of their
- * start), eq. (4) is eq. (7): 1e-12 relative (rounding of two evaluations
- * of the same Hill solution). Started in the steady state, the two plants
- * produce the same bits. */
+/* Once the drive and sense transients have decayed, eq. (4) is eq. (7).
+ * The slowest transient is the pumped sense axis's slow Floquet mode,
+ * decaying at a − ε = 6.28 − 3.14 s⁻¹ (ε/a = 0.5 in the default profile):
+ * after 8 s it is down to e^{−25} = 1.3e-11 of its start. Bound 1e-10
+ * relative. Started in the steady state, the two plants produce the same
+ * bits (eq. (4) has no drive transient then, and shares eq. (7)'s path). */
 static void eq4_reduces_to_eq7(void **st)
 {
     mmg_sim_params p = eq4_params(), q;
@@ -144,7 +146,7 @@ static void eq4_reduces_to_eq7(void **st)
         err = fmax(err, fabs(a[i] - b[i]));
         amp = fmax(amp, fabs(b[i]));
     }
-    CHECK_LE(err / amp, 1e-12);
+    CHECK_LE(err / amp, 1e-10);
     mmg_sim_destroy(s4);
     mmg_sim_destroy(s7);
 

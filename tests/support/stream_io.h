@@ -14,6 +14,9 @@ typedef struct stream_event {
     uint64_t at;                /* sample index at which the body moves */
     double beta, roll, pitch;
     int attitude;               /* 1: the event sets roll/pitch (and the test tells the library) */
+    int kind;                   /* 0: position/attitude; 1: rate-table rate and pump state */
+    double rate;                /* kind 1: sense-axis rate, rad/s */
+    int pump_on;                /* kind 1: pump at the device depth (1) or off (0) */
 } stream_event;
 
 typedef struct stream_info {

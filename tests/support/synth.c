@@ -98,8 +98,8 @@ static double gauss(synth *s)
 
 double synth_rate(const synth *s)
 {
-    if (isfinite(s->p.rate_override))
-        return s->p.rate_override;
+    if (isfinite(s->p.rate_override)) /* a rate table: its rate, and the device's bias */
+        return s->p.rate_override + s->p.bias;
     return synth_earth_rate_y(s->p.heading, s->beta, s->p.dev.latitude_rad, s->p.roll, s->p.pitch) +
            s->p.bias;
 }
@@ -241,6 +241,22 @@ static void ch_sense(synth *s, double f0, double q)
     update_forcing(s);
 }
 
+static void ch_rate(synth *s, double r, double unused)
+{
+    (void)unused;
+    s->p.rate_override = r;
+    update_forcing(s);
+}
+static void ch_pump(synth *s, double m, double unused)
+{
+    (void)unused;
+    s->p.dev.pump_depth = m;
+    set_plant(s);
+    update_forcing(s);
+}
+
+void synth_set_rate(synth *s, double rate) { switch_steady(s, ch_rate, rate, 0.0); }
+void synth_set_pump(synth *s, double depth) { switch_steady(s, ch_pump, depth, 0.0); }
 void synth_set_beta(synth *s, double beta) { switch_steady(s, ch_beta, beta, 0.0); }
 void synth_set_attitude(synth *s, double roll, double pitch) { switch_steady(s, ch_att, roll, pitch); }
 void synth_set_sense(synth *s, double f0, double q)

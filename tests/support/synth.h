@@ -60,6 +60,9 @@ int synth_init(synth *s, const synth_params *p);
 void synth_set_beta(synth *s, double beta);
 void synth_set_attitude(synth *s, double roll, double pitch);
 void synth_set_sense(synth *s, double f0_hz, double q_factor); /* plant drift (keeps state) */
+/* Rate-table rate (replaces the geometry's Φ̇y) and pump depth, from the next sample. */
+void synth_set_rate(synth *s, double rate);
+void synth_set_pump(synth *s, double depth);
 void synth_generate(synth *s, double *out, size_t n);
 void synth_generate_f32(synth *s, float *out, size_t n);
 /* The sense-axis rate the generator currently uses. */

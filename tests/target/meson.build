@@ -9,7 +9,7 @@
 
 tt_sources = files('main.c', 'tp.c', 'gen.c', 't_config.c', 't_nco.c', 't_create.c',
   't_inside.c', 't_e2e.c', 't_bench.c')
-tt_inc = [inc, libinc] # libinc: white-box NCO test (lib/dsp/nco.h)
+tt_inc = [inc, libinc] # libinc: white-box tests (dsp/nco.h, core/internal.h)
 tt_args = ['-DMMG_STATIC']
 
 if meson.is_cross_build() and host_machine.system() == 'none'

@@ -41,7 +41,8 @@ static void version_and_errors(void **st)
                                 MMG_E_THRESHOLD, MMG_E_NOMEM, MMG_E_BUFFER, MMG_E_ALIGN,
                                 MMG_E_POSITIONS, MMG_E_NUMERIC, MMG_E_CAL_MAGIC, MMG_E_CAL_VERSION,
                                 MMG_E_CAL_TRUNCATED, MMG_E_CAL_CRC, MMG_E_CAL_FIELD,
-                                MMG_E_CAL_MISMATCH, MMG_E_NO_CALIBRATION, MMG_E_TEMPERATURE};
+                                MMG_E_CAL_MISMATCH, MMG_E_NO_CALIBRATION, MMG_E_TEMPERATURE,
+                                MMG_E_UNIDENTIFIABLE, MMG_E_NO_CONVERGENCE, MMG_E_INCONSISTENT};
     size_t i, j;
     (void)st;
     assert_int_equal(mmg_version(), MMG_VERSION_NUMBER);
