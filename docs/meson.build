@@ -16,3 +16,15 @@ if doxygen.found()
   test('doxygen warnings', doxygen, args : [doxyfile], workdir : meson.current_build_dir(),
     suite : 'docs')
 endif
+
+# Every code block of README.md and docs/*.md compiles and runs, or is
+# marked as not run (tests/docs/check_code_blocks.py says how).
+docs_py = import('python').find_installation(required : false)
+if docs_py.found() and get_option('b_sanitize') == 'none'
+  test('documentation code blocks', docs_py,
+    args : [files('../tests/docs/check_code_blocks.py'), meson.project_source_root(),
+            meson.project_source_root() / 'include', meson.project_build_root() / 'lib',
+            meson.project_build_root() / 'lib' / 'cal', cc.cmd_array()[0]],
+    depends : [mmg_lib.get_shared_lib(), mmg_cal_lib.get_shared_lib()],
+    suite : 'docs', timeout : 300)
+endif

@@ -414,6 +414,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     xd = malloc(SYN_MAX * sizeof(double));
     xf = malloc(SYN_MAX * sizeof(float));
     FZ_CHECK(b.mem && b.snap && xd && xf, "oom");
+    /* the ring part is written only as outputs arrive: define it, so that
+     * the handle comparisons read defined bytes (valgrind) */
+    memset(b.mem, 0, b.fp);
     FZ_CHECK(mmg_create_in(b.mem, b.fp, &c, &b.h) == MMG_OK, "create_in");
 
     program(&a, &c, data + 1, size - 1, xd, xf);

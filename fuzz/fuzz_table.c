@@ -141,6 +141,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     hb.mem = aligned_alloc(MMG_ALIGNMENT, hb.fp);
     hb.snap = malloc(hb.fp);
     FZ_CHECK(hb.mem && hb.snap, "oom");
+    memset(hb.mem, 0, hb.fp); /* defined bytes for the comparisons (valgrind) */
     FZ_CHECK(mmg_create_in(hb.mem, hb.fp, &c, &hb.h) == MMG_OK, "create_in");
     memcpy(hb.snap, hb.mem, hb.fp);
     rc_load = mmg_load_calibration(hb.h, b, len);

@@ -1,7 +1,49 @@
 # Command-line tools (installed). The demo is the README's first command.
+# Usage: docs/tools.md; recording format: docs/recording-format.md.
 if sim_sources.length() > 0
+  # Recording/sidecar reading and writing, the JSON parser, the shared
+  # command-line helpers and the Allan deviation: one static library the
+  # tools, the tests and the fuzz target (issue 6 (d), fuzz/) link.
+  # mmg_rec_sources/mmg_rec_inc let a fuzzing build compile the parser
+  # itself with coverage instrumentation.
+  mmg_rec_sources = files('common/json.c', 'common/recording.c')
+  mmg_rec_inc = include_directories('common')
+  mmg_tools_common = static_library('mmg_tools_common',
+    mmg_rec_sources + files('common/cli.c', 'common/allan.c', 'common/calmodel.c',
+      'common/replay.c'),
+    include_directories : [inc, mmg_rec_inc],
+    dependencies : [mmg_cal_dep])
+  mmg_tools_dep = declare_dependency(link_with : mmg_tools_common,
+    include_directories : mmg_rec_inc, dependencies : [mmg_cal_dep, libm])
+  # the sidecar parser alone, for the fuzz target (static: no rpath needed)
+  mmg_rec_dep = declare_dependency(
+    link_with : static_library('mmg_rec', mmg_rec_sources,
+      include_directories : [inc, mmg_rec_inc], c_args : ['-DMMG_STATIC']),
+    include_directories : mmg_rec_inc)
+
   mmg_demo = executable('mmg-demo', 'src/mmg-demo.c',
     dependencies : [mmg_cal_dep], install : true)
+  mmg_sim_exe = executable('mmg-sim', 'src/mmg-sim.c',
+    dependencies : [mmg_tools_dep], install : true)
+  mmg_azimuth_exe = executable('mmg-azimuth', 'src/mmg-azimuth.c',
+    dependencies : [mmg_tools_dep], install : true)
+  mmg_cal_exe = executable('mmg-cal', 'src/mmg-cal.c',
+    dependencies : [mmg_tools_dep], install : true)
+  mmg_allan_exe = executable('mmg-allan', 'src/mmg-allan.c',
+    dependencies : [mmg_tools_dep], install : true)
+
   test('mmg-demo --help', mmg_demo, args : ['--help'], suite : 'tools')
   test('mmg-demo (5 s)', mmg_demo, args : ['--seconds', '5'], suite : 'tools')
+  subdir('tests')
+
+  # `ninja -C build figure4` regenerates docs/figures/figure4.png (Figure 4
+  # of the paper) from the freshly built tools
+  fig4_py = find_program('/usr/bin/python3', 'python3', required : false)
+  if fig4_py.found()
+    run_target('figure4',
+      command : [fig4_py, meson.project_source_root() / 'docs/figures/figure4.py',
+                 '--tools', meson.current_build_dir(),
+                 '--out', meson.project_source_root() / 'docs/figures/figure4.png'],
+      depends : [mmg_sim_exe, mmg_azimuth_exe, mmg_cal_exe])
+  endif
 endif

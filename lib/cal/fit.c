@@ -248,8 +248,9 @@ static void jacobi_eig(double *S, int n, double *ev, double *V)
 
 static const char *pname(int k)
 {
-    static const char *n[NT] = {"f0", "Q", "pump depth", "pump phase", "scale factor",
-                                "quadrature", "rate offset", "feedthrough (re)", "feedthrough (im)"};
+    /* a char matrix, not pointers: no relocations, so it stays in .rodata */
+    static const char n[NT][20] = {"f0", "Q", "pump depth", "pump phase", "scale factor",
+                                   "quadrature", "rate offset", "feedthrough (re)", "feedthrough (im)"};
     return n[k];
 }
 

@@ -91,10 +91,23 @@ MMG_API int mmg_load_calibration(mmg *h, const void *blob, size_t len)
         !(fabs(v.built_for.drive_phase_rad - h->cfg.drive_phase_rad) <= 1e-12) ||
         !same(v.built_for.pump_freq_hz, h->cfg.pump_freq_hz))
         return MMG_E_CAL_MISMATCH;
-    /* a table for another model (or a corrupt one with a valid CRC) is refused */
-    rc = mmg__table_validate_points(&h->cfg, &v);
-    if (rc != MMG_OK)
-        return rc;
+    /* a table for another model (or a corrupt one with a valid CRC) is
+     * refused. Its stored responses were computed for its own header
+     * frequencies, which may differ from ours within the tolerance above:
+     * check them against those, exactly as mmg_cal_table_check does
+     * (checked against ours, a table built for a pump frequency 1e-14
+     * away was reported as corrupt, MMG_E_CAL_FIELD, not as
+     * MMG_E_CAL_MISMATCH, and check and load disagreed; fuzz/fuzz_table.c) */
+    {
+        mmg_config tc = h->cfg;
+        tc.sample_rate_hz = v.built_for.sample_rate_hz;
+        tc.drive_freq_hz = v.built_for.drive_freq_hz;
+        tc.drive_phase_rad = v.built_for.drive_phase_rad;
+        tc.pump_freq_hz = v.built_for.pump_freq_hz;
+        rc = mmg__table_validate_points(&tc, &v);
+        if (rc != MMG_OK)
+            return rc;
+    }
     t_ref = mmg_table_get_f64(v.blob + 64);
     rc = plant_at(&h->cfg, &v, t_ref, &pl);
     if (rc == MMG_E_TEMPERATURE)

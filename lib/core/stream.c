@@ -75,9 +75,12 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
         h->ephasor = mmg_cmul(h->ephasor, h->estep);
 }
 
-/* Whole blocks go through the front end's vectorized block path; a block
- * split across calls goes sample by sample (bit-identical either way). */
-#define FEED_BODY(RUN, BLOCK)                                                           \
+/* Whole blocks go through the front end's vectorized block loop, up to
+ * FEED_BATCH at a time; a block split across calls goes sample by sample
+ * (bit-identical either way). */
+#define FEED_BATCH 8
+
+#define FEED_BODY(RUN, BLOCKS)                                                          \
     const int nblk = h->fe.n;                                                           \
     if (!s && n)                                                                        \
         return MMG_E_NULL;                                                              \
@@ -86,14 +89,17 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
         size_t k = (size_t)(nblk - h->fe.j);                                            \
         size_t bad;                                                                     \
         if (k == (size_t)nblk && n >= k) {                                              \
+            mmg_cplx yb[FEED_BATCH];                                                    \
+            int tb[FEED_BATCH];                                                         \
             do {                                                                        \
-                int tainted;                                                            \
-                mmg_cplx y;                                                             \
-                bad = BLOCK(&h->fe, s, &y, &tainted);                                   \
-                h->rejected += bad;                                                     \
-                s += k;                                                                 \
-                n -= k;                                                                 \
-                emit_output(h, y, tainted);                                             \
+                size_t nb = n / k, i;                                                   \
+                if (nb > FEED_BATCH)                                                    \
+                    nb = FEED_BATCH;                                                    \
+                h->rejected += BLOCKS(&h->fe, s, nb, yb, tb);                           \
+                s += nb * k;                                                            \
+                n -= nb * k;                                                            \
+                for (i = 0; i < nb; i++)                                                \
+                    emit_output(h, yb[i], tb[i]);                                       \
             } while (n >= k);                                                           \
             continue;                                                                   \
         }                                                                               \
@@ -116,7 +122,7 @@ MMG_API int mmg_feed_samples(mmg *h, const float *s, size_t n)
     if (!h)
         return MMG_E_NULL;
     {
-        FEED_BODY(mmg_frontend_run_f32, mmg_frontend_block_f32);
+        FEED_BODY(mmg_frontend_run_f32, mmg_frontend_blocks_f32);
     }
 }
 
@@ -125,7 +131,7 @@ MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n)
     if (!h)
         return MMG_E_NULL;
     {
-        FEED_BODY(mmg_frontend_run_f64, mmg_frontend_block_f64);
+        FEED_BODY(mmg_frontend_run_f64, mmg_frontend_blocks_f64);
     }
 }
 

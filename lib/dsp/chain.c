@@ -1,6 +1,7 @@
 #include "dsp/chain.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "common/msg.h"
 #include "dsp/frontend.h"
@@ -41,6 +42,9 @@ int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, 
     int n, l, i;
     mmg_msg m;
 
+    /* the unused biquad sections and the padding too: the chain is copied
+     * into the handle, whose bytes must be fully defined */
+    memset(out, 0, sizeof(*out));
     mmg_msg_init(&m, msg, cap);
 
     fc = cutoff > 0.0 ? cutoff : fmin(20.0 * fabs(delta_hz), f_drive / 8.0);

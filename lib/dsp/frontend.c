@@ -6,6 +6,25 @@
 
 #include "dsp/nco.h"
 
+/* The AVX2 build of the full-block loop: x86-64 with gcc or clang (the
+ * target attribute and the CPU check are the only non-ISO parts; the loop
+ * itself is the same portable C). -DMMG_FE_NO_AVX2 turns it off. */
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(MMG_FE_NO_AVX2)
+#define FE_AVX2 1
+#else
+#define FE_AVX2 0
+#endif
+
+/* Unrolling the lane loop before vectorization lets gcc keep the 4 lanes
+ * of each sum in one vector (two with SSE2) across the group loop. */
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 8)
+#define FE_PRAGMA(x) _Pragma(#x)
+#define FE_UNROLL(k) FE_PRAGMA(GCC unroll k)
+#else
+#define FE_UNROLL(k)
+#endif
+#define FE_UNROLL_LANES FE_UNROLL(4)
+
 #define PI 3.14159265358979323846
 #define SAMPLE_MAX 1e30
 
@@ -70,6 +89,12 @@ void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, doub
         fe->w[s][2] = c2 * norm;
     }
     fe->blk_inc = mmg_u128_mul(inc, (uint64_t)n);
+#if FE_AVX2
+    __builtin_cpu_init();
+    fe->vec = __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    fe->vec = 0;
+#endif
     fe->anchor_step = mmg_cexpi(-mmg_nco_angle(fe->blk_inc));
     mmg_frontend_reset(fe);
 }
@@ -87,29 +112,43 @@ void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, doub
     } while (0)
 
 /* Fold the lane integrators (padded to G steps) into y_b; advance to the
- * next block. */
-static mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted)
+ * next block. Lane l holds A_l = Σu, B_l = Σr·u, C_l = Σr(r+1)/2·u with
+ * j = J_l − 4r, J_l = 4G + l, so (re and im alike; integer factors exact)
+ *   M0 = Σ A_l,  M1 = Σ (J_l·A_l − 4·B_l),
+ *   M2 = Σ ((J_l²·A_l − (8J_l + 16)·B_l) + 32·C_l),
+ * each lane sum taken as (l0 + l1) + (l2 + l3). Lane by lane first, so
+ * that it vectorizes like the integrator loop. Inlined into the block
+ * functions (the lane sums stay in registers). */
+#if defined(__GNUC__) || defined(__clang__)
+#define FE_INLINE static inline __attribute__((always_inline))
+#else
+#define FE_INLINE static inline
+#endif
+
+FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted)
 {
-    const double g = (double)((fe->n + 3) / 4);
-    const double g4 = 4.0 * g, g8 = 8.0 * g, g16 = 16.0 * g * g, g32 = 32.0 * g + 16.0;
-    double S[6], M[6];
+    const double g4 = 4.0 * (double)((fe->n + 3) / 4);
+    double t[6][MMG_FE_LANES], m[6];
     mmg_cplx P[3], y;
-    int k, s;
-    for (k = 0; k < 6; k++)
-        S[k] = (a[k][0] + a[k][1]) + (a[k][2] + a[k][3]);
-    for (k = 0; k < 2; k++) {
-        /* Σ l·A, Σ l²·A, Σ l·B over lanes l = 0..3 */
-        double ta = (a[k][1] + 2.0 * a[k][2]) + 3.0 * a[k][3];
-        double ua = (a[k][1] + 4.0 * a[k][2]) + 9.0 * a[k][3];
-        double tb = (a[2 + k][1] + 2.0 * a[2 + k][2]) + 3.0 * a[2 + k][3];
-        M[k] = S[k];
-        M[2 + k] = (g4 * S[k] - 4.0 * S[2 + k]) + ta;
-        M[4 + k] = ((g16 * S[k] - g32 * S[2 + k]) + 32.0 * S[4 + k]) + ((g8 * ta - 8.0 * tb) + ua);
+    int l, k, s;
+    FE_UNROLL_LANES
+    for (l = 0; l < MMG_FE_LANES; l++) {
+        double j1 = g4 + (double)l, j2 = j1 * j1, jb = 8.0 * j1 + 16.0;
+        t[0][l] = a[0][l];
+        t[1][l] = a[1][l];
+        t[2][l] = j1 * a[0][l] - 4.0 * a[2][l];
+        t[3][l] = j1 * a[1][l] - 4.0 * a[3][l];
+        t[4][l] = (j2 * a[0][l] - jb * a[2][l]) + 32.0 * a[4][l];
+        t[5][l] = (j2 * a[1][l] - jb * a[3][l]) + 32.0 * a[5][l];
     }
+    for (k = 0; k < 6; k++)
+        m[k] = (t[k][0] + t[k][1]) + (t[k][2] + t[k][3]);
     for (s = 0; s < 3; s++) {
-        mmg_cplx q = mmg_c(fe->w[s][0] * M[0] + fe->w[s][1] * M[2] + fe->w[s][2] * M[4],
-                           fe->w[s][0] * M[1] + fe->w[s][1] * M[3] + fe->w[s][2] * M[5]);
-        P[s] = mmg_cmul(q, fe->anchor);
+        const double *w = fe->w[s];
+        double q[2];
+        for (k = 0; k < 2; k++)
+            q[k] = w[0] * m[k] + w[1] * m[2 + k] + w[2] * m[4 + k];
+        P[s] = mmg_cmul(mmg_c(q[0], q[1]), fe->anchor);
     }
     y = mmg_cadd(fe->pend1, P[0]);
     fe->pend1 = mmg_cadd(fe->pend2, P[1]);
@@ -178,73 +217,197 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 #define FE_ALIGNED(p) (p)
 #endif
 
-#define FE_GROUP(XP, OFF, T, FLUSH)                                                     \
+/* One group of 4 samples, lane l from XP[IDX(l)], table entries OFF + l. */
+#define FE_GROUP(XP, IDX, OFF, T, FLUSH, CHK)                                           \
     do {                                                                                \
         int l_;                                                                         \
+        FE_UNROLL_LANES                                                                 \
         for (l_ = 0; l_ < MMG_FE_LANES; l_++) {                                         \
-            T xt_ = (XP)[l_];                                                           \
+            T xt_ = (XP)[IDX(l_)];                                                      \
             double xv_ = (double)xt_;                                                   \
             double ur_, ui_;                                                            \
-            sa[l_] += FE_ABS_##T(xt_);                                                  \
             if (FLUSH)                                                                  \
                 xv_ = fabs(xv_) >= DBL_MIN ? xv_ : 0.0;                                 \
             ur_ = xv_ * pc[(OFF) + l_];                                                 \
             ui_ = xv_ * ps[(OFF) + l_];                                                 \
-            ar[l_] += ur_;                                                              \
-            ai[l_] += ui_;                                                              \
-            br[l_] += ar[l_];                                                           \
-            bi[l_] += ai[l_];                                                           \
-            cr[l_] += br[l_];                                                           \
-            ci[l_] += bi[l_];                                                           \
+            if (CHK)                                                                    \
+                a[6][l_] += fabs(ur_) + fabs(ui_);                                      \
+            a[0][l_] += ur_;                                                            \
+            a[1][l_] += ui_;                                                            \
+            a[2][l_] += a[0][l_];                                                       \
+            a[3][l_] += a[1][l_];                                                       \
+            a[4][l_] += a[2][l_];                                                       \
+            a[5][l_] += a[3][l_];                                                       \
         }                                                                               \
     } while (0)
+
+/* The first group of a block: the integrators start from +0, and
+ * 0 + u = u exactly (u = −0 gives +0: the same as the zero step's rule). */
+#define FE_GROUP0(XP, T, FLUSH, CHK)                                                    \
+    do {                                                                                \
+        int l_;                                                                         \
+        FE_UNROLL_LANES                                                                 \
+        for (l_ = 0; l_ < MMG_FE_LANES; l_++) {                                         \
+            double xv_ = (double)(XP)[l_];                                              \
+            if (FLUSH)                                                                  \
+                xv_ = fabs(xv_) >= DBL_MIN ? xv_ : 0.0;                                 \
+            double ur_ = xv_ * pc[l_], ui_ = xv_ * ps[l_];                              \
+            if (CHK)                                                                    \
+                a[6][l_] = fabs(ur_) + fabs(ui_);                                       \
+            a[0][l_] = 0.0 + ur_;                                                       \
+            a[1][l_] = 0.0 + ui_;                                                       \
+            a[2][l_] = 0.0 + a[0][l_];                                                  \
+            a[3][l_] = 0.0 + a[1][l_];                                                  \
+            a[4][l_] = 0.0 + a[2][l_];                                                  \
+            a[5][l_] = 0.0 + a[3][l_];                                                  \
+        }                                                                               \
+    } while (0)
+
+#define FE_IDX0(l) (l)
+#define FE_IDX1(l) (((l) + 3) & 3)
+#define FE_IDX2(l) (((l) + 2) & 3)
+#define FE_IDX3(l) (((l) + 1) & 3)
+
+/* The last, partial group reads the block's last 4 samples (in bounds),
+ * rotated so that lane l gets sample 4·full + l; the lanes past N read
+ * earlier samples of the block (finite: they are in the |x| sum), which
+ * meet table entries 0 and so give u = ±0, the same as a zero step (an
+ * integrator that starts at +0 never becomes −0, so ±0 addends leave it
+ * unchanged alike). */
+/* Σ|x| over the block in 4 lanes: a sum of non-negative terms rounds
+ * monotonically, so a sum <= 1e30 proves every sample finite and in range
+ * (NaN and Inf stick). A loop of its own: it vectorizes more reliably
+ * than the same sum inside the integrator loop. */
+#define FE_CHECK_BODY(T)                                                                \
+    T sa[MMG_FE_LANES] = {0};                                                           \
+    int g, l;                                                                           \
+    for (g = 0; g < full; g++) {                                                        \
+        FE_UNROLL_LANES                                                                 \
+        for (l = 0; l < MMG_FE_LANES; l++)                                              \
+            sa[l] += FE_ABS_##T(x[MMG_FE_LANES * g + l]);                               \
+    }                                                                                   \
+    for (l = MMG_FE_LANES * full; l < n; l++)                                           \
+        sa[0] += FE_ABS_##T(x[l]);                                                      \
+    return (double)((sa[0] + sa[1]) + (sa[2] + sa[3])) <= SAMPLE_MAX
 
 #define FE_ABS_float(v) fabsf(v)
 #define FE_ABS_double(v) fabs(v)
 
-#define FE_BLOCK_BODY(T, FLUSH, RUN)                                                    \
-    const int n = fe->n, full = n / MMG_FE_LANES, rem = n % MMG_FE_LANES;              \
-    size_t bad;                                                                         \
-    if (fe->j == 0 && ((uintptr_t)fe->pc & 15u) == 0 && ((uintptr_t)fe->ps & 15u) == 0) { \
-        const double *pc = FE_ALIGNED(fe->pc), *ps = FE_ALIGNED(fe->ps);                \
-        double ar[MMG_FE_LANES] = {0}, ai[MMG_FE_LANES] = {0}, br[MMG_FE_LANES] = {0};  \
-        double bi[MMG_FE_LANES] = {0}, cr[MMG_FE_LANES] = {0}, ci[MMG_FE_LANES] = {0};  \
-        T sa[MMG_FE_LANES] = {0};                                                       \
-        int g, l;                                                                       \
-        for (g = 0; g < full; g++)                                                      \
-            FE_GROUP(x + MMG_FE_LANES * g, MMG_FE_LANES * g, T, FLUSH);                 \
-        if (rem) {                                                                      \
-            T xt[MMG_FE_LANES] = {0};                                                   \
-            for (l = 0; l < rem; l++)                                                   \
-                xt[l] = x[MMG_FE_LANES * full + l];                                     \
-            FE_GROUP(xt, MMG_FE_LANES * full, T, FLUSH);                                \
-        }                                                                               \
-        if ((double)((sa[0] + sa[1]) + (sa[2] + sa[3])) <= SAMPLE_MAX) {                \
-            double a[6][MMG_FE_LANES];                                                  \
-            for (l = 0; l < MMG_FE_LANES; l++) {                                        \
-                a[0][l] = ar[l];                                                        \
-                a[1][l] = ai[l];                                                        \
-                a[2][l] = br[l];                                                        \
-                a[3][l] = bi[l];                                                        \
-                a[4][l] = cr[l];                                                        \
-                a[5][l] = ci[l];                                                        \
-            }                                                                           \
-            *y = fe_finish(fe, (const double(*)[MMG_FE_LANES])a, tainted);              \
-            return 0;                                                                   \
+/* The integrator loop of one block into a[6][4] (a function of its own,
+ * so that its vectorization does not depend on the code around it). */
+/* CHK: the range check inside the loop, on the products (a[6], summed by
+ * the caller: the horizontal sum in here would keep gcc from vectorizing
+ * the lane sums): for j < N,
+ * |pc_j| + |ps_j| >= 1 − 2^-52 (a rounded unit phasor), so with the
+ * rounding of the products and of the (monotone) sum of non-negative
+ * terms, Σ(|ur| + |ui|) >= |x|·(1 − 2^-50) for every sample x; NaN and Inf
+ * stick; the padded lanes add ±0. A sum <= 1e30·(1 − 2^-48) thus proves
+ * every sample finite and in range. */
+#define FE_INTEGRATE_BODY(T, FLUSH, CHK)                                                \
+    const double *pc = FE_ALIGNED(pc0), *ps = FE_ALIGNED(ps0);                          \
+    const T *xw = x + n - MMG_FE_LANES;                                                 \
+    const int full = n / MMG_FE_LANES, rem = n % MMG_FE_LANES;                         \
+    int g;                                                                              \
+    FE_GROUP0(x, T, FLUSH, CHK); /* the first group sets the integrators (n >= 4) */   \
+    for (g = 1; g < full; g++)                                                          \
+        FE_GROUP(x + MMG_FE_LANES * g, FE_IDX0, MMG_FE_LANES * g, T, FLUSH, CHK);       \
+    if (rem == 1)                                                                       \
+        FE_GROUP(xw, FE_IDX1, MMG_FE_LANES * full, T, FLUSH, CHK);                      \
+    else if (rem == 2)                                                                  \
+        FE_GROUP(xw, FE_IDX2, MMG_FE_LANES * full, T, FLUSH, CHK);                      \
+    else if (rem == 3)                                                                  \
+        FE_GROUP(xw, FE_IDX3, MMG_FE_LANES * full, T, FLUSH, CHK)
+
+#define FE_CHECKED(a) ((a[6][0] + a[6][1]) + (a[6][2] + a[6][3]) <= SAMPLE_MAX * (1.0 - 0x1p-48))
+#define FE_CHECKED_NO(a) 1
+
+#define FE_INTEGRATE_ARGS(T)                                                            \
+    const T *restrict x, int n, const double *restrict pc0, const double *restrict ps0, \
+        double a[restrict 7][MMG_FE_LANES]
+
+#define FE_BLOCKS_BODY(T, CHECK, INTEGRATE, CHECKED, RUN)                               \
+    const int n = fe->n;                                                                \
+    const int fast = n >= MMG_FE_LANES && ((uintptr_t)fe->pc & 15u) == 0 &&             \
+                     ((uintptr_t)fe->ps & 15u) == 0;                                    \
+    size_t bad = 0, b;                                                                  \
+    for (b = 0; b < nb; b++, x += n) {                                                  \
+        double a[7][MMG_FE_LANES];                                                      \
+        if (fast && fe->j == 0 && CHECK(x, n, n / MMG_FE_LANES) &&                      \
+            (INTEGRATE(x, n, fe->pc, fe->ps, a), CHECKED(a))) {                         \
+            y[b] = fe_finish(fe, (const double(*)[MMG_FE_LANES])a, &tainted[b]);        \
+        } else {                                                                        \
+            bad += RUN(fe, x, (size_t)(n - fe->j));                                     \
+            y[b] = mmg_frontend_block_end(fe, &tainted[b]);                             \
         }                                                                               \
     }                                                                                   \
-    bad = RUN(fe, x, (size_t)(n - fe->j));                                              \
-    *y = mmg_frontend_block_end(fe, tainted);                                           \
     return bad
 
-size_t mmg_frontend_block_f32(mmg_frontend *fe, const float *x, mmg_cplx *y, int *tainted)
+#if defined(__GNUC__) || defined(__clang__)
+#define FE_NOINLINE __attribute__((noinline))
+#else
+#define FE_NOINLINE
+#endif
+
+static int fe_check_f32(const float *x, int n, int full) { FE_CHECK_BODY(float); }
+static int fe_check_f64(const double *x, int n, int full) { FE_CHECK_BODY(double); }
+
+#define FE_BLOCKS_ARGS(T) mmg_frontend *fe, const T *x, size_t nb, mmg_cplx *y, int *tainted
+
+FE_NOINLINE static void fe_integrate_f32(FE_INTEGRATE_ARGS(float)) { FE_INTEGRATE_BODY(float, 0, 0); }
+FE_NOINLINE static void fe_integrate_f64(FE_INTEGRATE_ARGS(double)) { FE_INTEGRATE_BODY(double, 1, 0); }
+
+static size_t fe_blocks_f32(FE_BLOCKS_ARGS(float))
 {
-    FE_BLOCK_BODY(float, 0, mmg_frontend_run_f32);
+    FE_BLOCKS_BODY(float, fe_check_f32, fe_integrate_f32, FE_CHECKED_NO, mmg_frontend_run_f32);
 }
 
-size_t mmg_frontend_block_f64(mmg_frontend *fe, const double *x, mmg_cplx *y, int *tainted)
+static size_t fe_blocks_f64(FE_BLOCKS_ARGS(double))
 {
-    FE_BLOCK_BODY(double, 1, mmg_frontend_run_f64);
+    FE_BLOCKS_BODY(double, fe_check_f64, fe_integrate_f64, FE_CHECKED_NO, mmg_frontend_run_f64);
+}
+
+#if FE_AVX2
+#define FE_AVX2_FN __attribute__((target("avx2")))
+
+#define FE_NO_CHECK(x, n, full) 1
+
+FE_AVX2_FN FE_NOINLINE static void fe_integrate_f32_avx2(FE_INTEGRATE_ARGS(float))
+{
+    FE_INTEGRATE_BODY(float, 0, 1);
+}
+
+FE_AVX2_FN FE_NOINLINE static void fe_integrate_f64_avx2(FE_INTEGRATE_ARGS(double))
+{
+    FE_INTEGRATE_BODY(double, 1, 1);
+}
+
+FE_AVX2_FN static size_t fe_blocks_f32_avx2(FE_BLOCKS_ARGS(float))
+{
+    FE_BLOCKS_BODY(float, FE_NO_CHECK, fe_integrate_f32_avx2, FE_CHECKED, mmg_frontend_run_f32);
+}
+
+FE_AVX2_FN static size_t fe_blocks_f64_avx2(FE_BLOCKS_ARGS(double))
+{
+    FE_BLOCKS_BODY(double, FE_NO_CHECK, fe_integrate_f64_avx2, FE_CHECKED, mmg_frontend_run_f64);
+}
+#endif
+
+size_t mmg_frontend_blocks_f32(FE_BLOCKS_ARGS(float))
+{
+#if FE_AVX2
+    if (fe->vec)
+        return fe_blocks_f32_avx2(fe, x, nb, y, tainted);
+#endif
+    return fe_blocks_f32(fe, x, nb, y, tainted);
+}
+
+size_t mmg_frontend_blocks_f64(FE_BLOCKS_ARGS(double))
+{
+#if FE_AVX2
+    if (fe->vec)
+        return fe_blocks_f64_avx2(fe, x, nb, y, tainted);
+#endif
+    return fe_blocks_f64(fe, x, nb, y, tainted);
 }
 
 mmg_cplx mmg_cic3_response(int n, double f, double fs)

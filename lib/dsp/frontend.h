@@ -51,7 +51,8 @@
 typedef struct mmg_frontend {
     int n;                          /* decimation N */
     int j;                          /* samples already in the current block */
-    int missing;                    /* the current block lost a sample */
+    unsigned char missing;          /* the current block lost a sample */
+    unsigned char vec;              /* full-block loop: 0 portable C, 1 the same C built for AVX2 */
     unsigned taint;                 /* bit k: output b+k contains a lost sample */
     double acc[6][MMG_FE_LANES];    /* Are Aim Bre Bim Cre Cim per lane (per-sample path) */
     mmg_cplx pend1, pend2;          /* partial outputs b+1 and b+2 */
@@ -83,12 +84,18 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted);
 size_t mmg_frontend_run_f32(mmg_frontend *fe, const float *x, size_t k);
 size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k);
 
-/* A whole block (fe->j must be 0): the n samples at x, then the block end.
- * Bit-identical to run + block_end; vectorized when every sample is
- * finite and |x| <= 1e30, else it falls back to the scalar path. Stores
- * y_b and its taint, returns the rejected count. */
-size_t mmg_frontend_block_f32(mmg_frontend *fe, const float *x, mmg_cplx *y, int *tainted);
-size_t mmg_frontend_block_f64(mmg_frontend *fe, const double *x, mmg_cplx *y, int *tainted);
+/* nb whole blocks (start with fe->j == 0): the nb·n samples at x, each
+ * block run and ended; y[b] and tainted[b] receive the outputs. Returns
+ * the rejected count. Bit-identical to run + block_end per block; a block
+ * goes through the vectorized loop when every sample is finite and
+ * |x| <= 1e30, else through the scalar path. On x86-64 (gcc, clang) the
+ * same C is also compiled for AVX2 and used when the CPU has it (fe->vec,
+ * set by init; the same IEEE operations in the same order, no FMA
+ * contraction: the same bits). */
+size_t mmg_frontend_blocks_f32(mmg_frontend *fe, const float *x, size_t nb, mmg_cplx *y,
+                               int *tainted);
+size_t mmg_frontend_blocks_f64(mmg_frontend *fe, const double *x, size_t nb, mmg_cplx *y,
+                               int *tainted);
 
 /* The CIC3 response H_cic(f) at baseband frequency f, Hz. */
 mmg_cplx mmg_cic3_response(int n, double f, double fs);

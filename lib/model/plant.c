@@ -1,6 +1,7 @@
 #include "model/plant.h"
 
 #include <math.h>
+#include <string.h>
 
 double mmg_plant_forcing(const mmg_sense *p, double scale)
 {
@@ -16,6 +17,10 @@ int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *o
     double Delta = p->wm - 2.0 * p->wd;
     int j;
 
+    /* padding and the unused mode slot too: the plant is copied into the
+     * handle, whose bytes must be fully defined (memcmp of handles, and
+     * valgrind's view of them) */
+    memset(out, 0, sizeof(*out));
     out->p = *p;
     out->phi_d = phi_d;
     out->scale = scale;

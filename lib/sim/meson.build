@@ -10,4 +10,5 @@ sim_sources = files(
   'proptab.c',
   'rng.c',
   'sim.c',
+  'tones.c',
 )

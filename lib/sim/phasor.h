@@ -31,6 +31,11 @@ int mmg_sim_phasor_init(mmg_sim_phasor *ph, double f_hz, double fs_hz, uint64_t 
 /* Exact phasor at sample n (two libm calls). */
 mmg_cplx mmg_sim_phasor_exact(const mmg_sim_phasor *ph, uint64_t n);
 
+/* 2π × (phase as a signed fraction of a cycle, in [−1/2, 1/2)), converted
+ * from all 128 bits: relative error ~1 ulp (lib/dsp/nco.h's mmg_nco_angle
+ * keeps the top 53 bits: absolute error 2^-54 cycle). */
+double mmg_sim_angle(mmg_u128 phase);
+
 /* Angle in [−π, π) of the exact phase at sample n. */
 double mmg_sim_phasor_angle(const mmg_sim_phasor *ph, uint64_t n);
 

@@ -14,6 +14,7 @@
 #include "sim/phasor.h"
 #include "sim/proptab.h"
 #include "sim/rng.h"
+#include "sim/tones.h"
 
 #define MMG_SIM_MAGIC 0x4d53494du /* "MSIM" */
 
@@ -71,6 +72,13 @@ typedef struct mmg_sim_lin {
     mmg_cplx Wc, W;         /* W(t_c), W(t_n) */
     mmg_cplx wstep;         /* e^{s h} */
     double tr_thr;          /* dropped once |W| <= tr_thr */
+    /* the tones of the fast path (tones.h) */
+    mmg_sim_bank ssb;       /* steady state α_ss */
+    mmg_sim_bank fbb;       /* feedthrough */
+    mmg_sim_ttab tt;        /* propagator harmonics */
+    int ntr;                /* drive-transient tones (complex, damped) */
+    mmg_cplx trT[2 * MMG_HILL_KMAX + 1], trR[2 * MMG_HILL_KMAX + 1], tramp[2 * MMG_HILL_KMAX + 1];
+    int trk[2 * MMG_HILL_KMAX + 1];
 } mmg_sim_lin;
 
 #define MMG_SIM_E3_ORDER 40

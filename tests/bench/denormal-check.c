@@ -68,34 +68,38 @@ int main(int argc, char **argv)
     const size_t nph = sizeof(ph) / sizeof(ph[0]);
     double seconds = argc > 1 && argv[1][0] != '-' ? atof(argv[1]) : 5.0;
     int strict = argc > 1 && strcmp(argv[argc - 1], "--strict") == 0;
-    size_t per = (size_t)(seconds * 100000.0), rep, p, worst_p = 0;
-    double *xd = malloc(CHUNK * sizeof(double)), worst = 0.0;
-    float *xf = malloc(CHUNK * sizeof(float));
+    size_t per = (size_t)(seconds * 100000.0), rep, p, worst_p = 0, i;
+    double **xd = calloc(nph, sizeof(*xd)), worst = 0.0;
+    float **xf = calloc(nph, sizeof(*xf));
     mmg_config c;
     if (!xd || !xf || per < CHUNK)
         return 2;
+    /* every phase's samples are generated before any timing: only the
+     * library is timed */
+    for (p = 0; p < nph; p++) {
+        xd[p] = malloc(per * sizeof(double));
+        xf[p] = malloc(per * sizeof(float));
+        if (!xd[p] || !xf[p])
+            return 2;
+        fill_f64(xd[p], per, ph[p].kind, p * per); /* a continuous clock across phases */
+        for (i = 0; i < per; i++)
+            xf[p][i] = ph[p].kind == TINY ? 1e-40f * (float)(1.0 + 0.5 * sin((double)i)) : (float)xd[p][i];
+    }
     mmg_config_init(&c);
     for (rep = 0; rep < 3; rep++) {
         mmg *h;
-        size_t offset = 0;
         if (mmg_create(&c, &h) != MMG_OK)
             return 2;
         for (p = 0; p < nph; p++) {
             size_t done = 0;
             double t0 = now();
             while (done < per) {
-                size_t k = per - done < CHUNK ? per - done : CHUNK, i;
-                fill_f64(xd, k, ph[p].kind, offset); /* generation is timed too, equally per phase */
-                if (ph[p].f32) {
-                    for (i = 0; i < k; i++)
-                        xf[i] = ph[p].kind == TINY ? 1e-40f * (float)(1.0 + 0.5 * sin((double)i))
-                                                   : (float)xd[i];
-                    mmg_feed_samples(h, xf, k);
-                } else {
-                    mmg_feed_samples_f64(h, xd, k);
-                }
+                size_t k = per - done < CHUNK ? per - done : CHUNK;
+                if (ph[p].f32)
+                    mmg_feed_samples(h, xf[p] + done, k);
+                else
+                    mmg_feed_samples_f64(h, xd[p] + done, k);
                 done += k;
-                offset += k;
             }
             ph[p].ns[rep] = (now() - t0) / (double)per * 1e9;
         }
@@ -125,6 +129,10 @@ int main(int argc, char **argv)
     }
     printf("worst: %s at %.2fx the normal-data time (limit 2x: %s)\n", ph[worst_p].name, worst,
            worst <= 2.0 ? "ok" : "EXCEEDED");
+    for (p = 0; p < nph; p++) {
+        free(xd[p]);
+        free(xf[p]);
+    }
     free(xd);
     free(xf);
     return strict && worst > 2.0 ? 1 : 0;

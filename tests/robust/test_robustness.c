@@ -46,6 +46,7 @@ static void cm_open(cm *c, const mmg_config *cfg)
     c->snap = malloc(c->fp);
     assert_non_null(c->mem);
     assert_non_null(c->snap);
+    memset(c->mem, 0, c->fp); /* the ring part is written lazily: define it for memcmp */
     assert_int_equal(mmg_create_in(c->mem, c->fp, cfg, &c->h), MMG_OK);
 }
 
@@ -638,6 +639,36 @@ static void calibration_and_temperature(void **st)
     free(t);
 }
 
+/* A table built for frequencies within the "same configuration" tolerance
+ * (1e-12 relative) of the handle's loads, and check and load agree; one
+ * further away is MMG_E_CAL_MISMATCH, never MMG_E_CAL_FIELD (not corrupt). */
+static void calibration_tolerance(void **st)
+{
+    static const double rel[] = {1e-15, 1e-14, 1e-13, 5e-13, 1e-11, 1e-9};
+    size_t k;
+    (void)st;
+    for (k = 0; k < sizeof(rel) / sizeof(rel[0]); k++) {
+        mmg_config c, d;
+        mmg *h;
+        size_t len;
+        unsigned char *t;
+        int rc;
+        mmg_config_init(&c);
+        d = c;
+        d.pump_freq_hz = c.pump_freq_hz * (1.0 + rel[k]);
+        t = make_table(&d, &len);
+        assert_int_equal(mmg_cal_table_check(t, len, NULL), MMG_OK);
+        assert_int_equal(mmg_create(&c, &h), MMG_OK);
+        rc = mmg_load_calibration(h, t, len);
+        if (rc != (rel[k] < 1e-12 ? MMG_OK : MMG_E_CAL_MISMATCH)) {
+            print_error("pump x (1 + %g): load returned %d\n", rel[k], rc);
+            fail();
+        }
+        mmg_destroy(h);
+        free(t);
+    }
+}
+
 /* ---- outputs ---------------------------------------------------------------------- */
 
 static void outputs_and_ring(void **st)
@@ -828,6 +859,7 @@ int main(void)
         cmocka_unit_test(feed_sample_bounds),
         cmocka_unit_test(position_and_attitude_bounds),
         cmocka_unit_test(calibration_and_temperature),
+        cmocka_unit_test(calibration_tolerance),
         cmocka_unit_test(outputs_and_ring),
         cmocka_unit_test(version_strerror_threshold),
         cmocka_unit_test(cal_steady_inputs),

@@ -5,7 +5,8 @@
 set -eu
 lib=$1 map=$2
 shift 2
-exported=$(nm -D --defined-only "$lib" | awk '$2 ~ /^[TDBRW]$/ {print $3}' | sed 's/@.*//' | sort -u)
+# every defined dynamic symbol kind: code, data, weak (W, V), IFUNC (i), unique (u)
+exported=$(nm -D --defined-only "$lib" | awk '$2 ~ /^[TDBRWVGSiu]$/ {print $3}' | sed 's/@.*//' | sort -u)
 status=0
 for s in $exported; do
   ok=0

@@ -29,8 +29,10 @@ static void pipe_stream(mmg_sim *s, mmg *h, size_t n, int f32)
 }
 
 /* Default profile, true heading 30° (single position: the |ψ| <= 90°
- * branch is reported), pickoff noise σ = 0.003, force noise, quadrature
- * 5·ω_E, feedthrough and offset (which the MODEL method rejects), 12 s.
+ * branch is reported), pickoff noise σ = 0.003, a little force noise
+ * (density 2: σ_α = S/√(8aω0²) = 1.1e-5, in the signal band, against a
+ * signal of 2e-3), quadrature 5·ω_E, feedthrough and offset (which the
+ * MODEL method rejects), 12 s.
  * The runtime's azimuth must be within 3 of its own σ of the truth, and its
  * σ plausible: the Cramér–Rao bound scales as σ/√T from 0.145° at
  * σ = 0.01, 60 s, so ~0.1° here; accepted 0.02° … 0.5°. The rate must match

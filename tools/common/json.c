@@ -171,7 +171,7 @@ static size_t utf8_len(const unsigned char *s, size_t n)
     return k;
 }
 
-/* Parse a string at p->pos (on the opening quote); *off/*slen receive the
+/* Parse a string at p->pos (on the opening quote); *off and *slen receive the
  * decoded, NUL-terminated bytes in doc->strings. */
 static int parse_string(parser *p, size_t *off, size_t *slen)
 {

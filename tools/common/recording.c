@@ -99,7 +99,7 @@ static int get_u64(const mmg_json_doc *doc, size_t i, const char *name, unsigned
 static int get_int(const mmg_json_doc *doc, size_t i, const char *name, long lo, long hi, int *out,
                    char *err, size_t cap)
 {
-    double v;
+    double v = 0.0;
     if (get_double(doc, i, name, &v, err, cap))
         return -1;
     if (v != floor(v) || v < (double)lo || v > (double)hi)
@@ -215,7 +215,7 @@ int mmg_rec_config_from_json(const mmg_json_doc *doc, size_t obj, mmg_config *cf
                 return -1;
             memcpy((char *)cfg + cfg_fields[k].off, &v, sizeof(v));
         } else if (cfg_fields[k].kind == F_INT) {
-            int v;
+            int v = 0;
             if (get_int(doc, c, name, -1000000000L, 1000000000L, &v, err, errcap))
                 return -1;
             memcpy((char *)cfg + cfg_fields[k].off, &v, sizeof(v));
@@ -556,7 +556,7 @@ int mmg_rec_parse_sidecar(const char *text, size_t len, mmg_rec_sidecar *out, ch
     if (!have_cfg_rate)
         out->config.sample_rate_hz = out->sample_rate_hz;
     else if (out->config.sample_rate_hz != out->sample_rate_hz) {
-        set_err(msg, sizeof(msg), "the sidecar disagrees with itself: sample_rate_hz = %.17g but "
+        set_err(msg, sizeof(msg), "disagrees with itself: sample_rate_hz = %.17g but "
                 "config.sample_rate_hz = %.17g", out->sample_rate_hz, out->config.sample_rate_hz);
         goto done;
     }
@@ -569,7 +569,7 @@ int mmg_rec_parse_sidecar(const char *text, size_t len, mmg_rec_sidecar *out, ch
     rc = 0;
 done:
     if (rc)
-        set_err(err, errcap, "sidecar %s", msg);
+        set_err(err, errcap, "sidecar%s%s", strncmp(msg, "line ", 5) == 0 ? " " : ": ", msg);
     mmg_json_free(&doc);
     return rc;
 }

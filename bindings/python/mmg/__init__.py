@@ -305,6 +305,16 @@ def footprint(config: Union[Config, Mapping[str, Any], None] = None, **overrides
 _DEG = 180.0 / math.pi
 
 
+def _real(x: Any, name: str) -> float:
+    """x as a float; strings and other non-numbers raise TypeError."""
+    if isinstance(x, (str, bytes, bytearray, complex)):
+        raise TypeError("%s must be a real number, not %s" % (name, type(x).__name__))
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        raise TypeError("%s must be a real number, not %s" % (name, type(x).__name__)) from None
+
+
 @dataclass(frozen=True, repr=False)
 class Azimuth:
     """The current estimate (mirror of ``mmg_azimuth``), SI units.
@@ -532,7 +542,7 @@ class Gyrocompass:
             PositionsError: a ninth distinct position.
         """
         with self._lock:
-            _rt.check(_rt.mmg_set_position(self._handle("set_position"), float(beta_rad)),
+            _rt.check(_rt.mmg_set_position(self._handle("set_position"), _real(beta_rad, "beta_rad")),
                       "mmg_set_position")
 
     def set_attitude(self, roll_rad: float, pitch_rad: float) -> None:
@@ -543,8 +553,8 @@ class Gyrocompass:
             PositionsError: the attitude would make a ninth distinct position.
         """
         with self._lock:
-            _rt.check(_rt.mmg_set_attitude(self._handle("set_attitude"), float(roll_rad),
-                                           float(pitch_rad)), "mmg_set_attitude")
+            _rt.check(_rt.mmg_set_attitude(self._handle("set_attitude"), _real(roll_rad, "roll_rad"),
+                                           _real(pitch_rad, "pitch_rad")), "mmg_set_attitude")
 
     def load_calibration(self, blob: Union[bytes, bytearray, memoryview]) -> None:
         """Load a calibration table (made by :func:`mmg.cal.build_table`).
@@ -577,7 +587,7 @@ class Gyrocompass:
         """
         with self._lock:
             _rt.check(_rt.mmg_set_temperature(self._handle("set_temperature"),
-                                              float(t_celsius)), "mmg_set_temperature")
+                                              _real(t_celsius, "t_celsius")), "mmg_set_temperature")
 
     def reset(self) -> None:
         """Restart the stream (clock, filters, estimates, positions); the

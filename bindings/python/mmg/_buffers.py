@@ -99,12 +99,9 @@ def as_samples(obj: Any) -> Samples:
         obj = m.tolist() if m.ndim <= 1 else list(m.cast("B").cast(fmt))
     try:
         a = array.array("d", obj)
-    except TypeError:
-        try:
-            a = array.array("d", (float(x) for x in obj))
-        except TypeError:
-            raise TypeError("samples must be a numpy array, a buffer of float/double or a "
-                            "sequence of numbers, not %s" % type(obj).__name__) from None
+    except TypeError as e:
+        raise TypeError("samples must be a numpy array, a buffer of float/double or a "
+                        "sequence of real numbers (%s: %s)" % (type(obj).__name__, e)) from None
     m = memoryview(a)
     s = _address(m, "d")
     return Samples("d", s.address, s.count, (a, s.keepalive), True)

@@ -23,7 +23,7 @@ import threading
 from dataclasses import dataclass, field, fields
 from typing import Any, Mapping, Optional, Tuple, Union
 
-from . import Config, _lib
+from . import Config, _lib, _real
 from ._buffers import numpy as _np, writable_samples
 from .errors import ClosedError
 
@@ -325,13 +325,12 @@ class Simulator:
             RangeError: a non-finite angle, or |roll|/|pitch| ≥ π/2.
         """
         with self._lock:
-            rc = self._cal.mmg_sim_set_orientation(self._handle("set_orientation"),
-                                                   float(heading_rad), float(beta_rad),
-                                                   float(roll_rad), float(pitch_rad))
+            v = dict(heading_rad=_real(heading_rad, "heading_rad"), beta_rad=_real(beta_rad, "beta_rad"),
+                     roll_rad=_real(roll_rad, "roll_rad"), pitch_rad=_real(pitch_rad, "pitch_rad"))
+            rc = self._cal.mmg_sim_set_orientation(self._handle("set_orientation"), v["heading_rad"],
+                                                   v["beta_rad"], v["roll_rad"], v["pitch_rad"])
             _lib.runtime.check(rc, "mmg_sim_set_orientation")
-            self.params = dataclasses.replace(self.params, heading_rad=float(heading_rad),
-                                              beta_rad=float(beta_rad), roll_rad=float(roll_rad),
-                                              pitch_rad=float(pitch_rad))
+            self.params = dataclasses.replace(self.params, **v)
 
     def update(self, params: Union[SimParams, Mapping[str, Any], None] = None,
                **overrides: Any) -> None:
