@@ -75,7 +75,7 @@ rs_manifest = meson.current_source_dir() / 'rust' / 'Cargo.toml'
 rust_ok = cargo.found() and not sanitized
 if rust_ok
   test('rust binding', cargo,
-    args : ['test', '--offline', '--workspace', '--manifest-path', rs_manifest],
+    args : ['test', '--offline', '--workspace', '--no-fail-fast', '--manifest-path', rs_manifest],
     env : rs_env, depends : [mmg_lib.get_shared_lib(), mmg_cal_lib.get_shared_lib()],
     suite : 'rust', timeout : 600)
 else

@@ -50,6 +50,7 @@ mmg_internal = static_library('mmg_internal', runtime_sources,
 
 mmg_lib = both_libraries('mmg',
   link_whole : mmg_internal,
+  include_directories : inc, # also puts -I<src>/include into the uninstalled mmg.pc
   dependencies : libm,
   link_args : mmg_link_args,
   link_depends : mapfile,

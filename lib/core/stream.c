@@ -32,8 +32,31 @@ static void ring_push(mmg *h, mmg_cplx z, uint64_t b)
     }
 }
 
-/* One CIC3 output y_b: bridge lost samples, low-pass, regression. */
-static void emit_output(mmg *h, mmg_cplx y, int tainted)
+/* After a run of zeros the IIR state decays through the subnormal range,
+ * where x86 cores take ~100x longer per operation (and |z|² underflows
+ * well before). Every BEAT_REANCHOR outputs, state components below
+ * 2^-400 (~4e-121) are set to 0: that far below any signal they change
+ * nothing that double precision can represent next to it, and the chain
+ * stays out of subnormal arithmetic (deterministic: chunk-invariant). */
+static void iir_flush_tiny(mmg *h)
+{
+    const double tiny = 0x1p-400;
+    int k, c;
+    for (k = 0; k < h->chain.iir.sections; k++)
+        for (c = 0; c < 2; c++) {
+            if (fabs(h->iir.w1[k][c]) < tiny)
+                h->iir.w1[k][c] = 0.0;
+            if (fabs(h->iir.w2[k][c]) < tiny)
+                h->iir.w2[k][c] = 0.0;
+        }
+}
+
+/* One CIC3 output y_b: bridge lost samples, low-pass, regression.
+ * Inlined into the two feed loops (its only callers). */
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+static inline void emit_output(mmg *h, mmg_cplx y, int tainted)
 {
     uint64_t b = h->out_index;
     mmg_cplx z, e = h->ephasor;
@@ -55,7 +78,8 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
     h->yhist[1] = h->yhist[0];
     h->yhist[0] = y;
     z = mmg_iir_step(&h->chain.iir, &h->iir, y);
-    ring_push(h, z, b);
+    if (h->ring_cap)
+        ring_push(h, z, b);
 
     if (b >= h->seg_first) {
         if (!h->seg_started) {
@@ -69,16 +93,18 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
 
     h->out_index++;
     h->beat_phase = mmg_u128_add(h->beat_phase, h->beat_step);
-    if (h->out_index % BEAT_REANCHOR == 0)
+    if (h->out_index % BEAT_REANCHOR == 0) {
         h->ephasor = mmg_cexpi(mmg_nco_angle(h->beat_phase));
-    else
+        iir_flush_tiny(h);
+    } else {
         h->ephasor = mmg_cmul(h->ephasor, h->estep);
+    }
 }
 
 /* Whole blocks go through the front end's vectorized block loop, up to
  * FEED_BATCH at a time; a block split across calls goes sample by sample
  * (bit-identical either way). */
-#define FEED_BATCH 8
+#define FEED_BATCH 16
 
 #define FEED_BODY(RUN, BLOCKS)                                                          \
     const int nblk = h->fe.n;                                                           \
@@ -86,34 +112,29 @@ static void emit_output(mmg *h, mmg_cplx y, int tainted)
         return MMG_E_NULL;                                                              \
     h->samples += n;                                                                    \
     while (n) {                                                                         \
-        size_t k = (size_t)(nblk - h->fe.j);                                            \
-        size_t bad;                                                                     \
+        size_t k = (size_t)(nblk - h->fe.j), nb = 0, i;                                 \
+        mmg_cplx yb[FEED_BATCH];                                                        \
+        int tb[FEED_BATCH];                                                             \
         if (k == (size_t)nblk && n >= k) {                                              \
-            mmg_cplx yb[FEED_BATCH];                                                    \
-            int tb[FEED_BATCH];                                                         \
-            do {                                                                        \
-                size_t nb = n / k, i;                                                   \
-                if (nb > FEED_BATCH)                                                    \
-                    nb = FEED_BATCH;                                                    \
-                h->rejected += BLOCKS(&h->fe, s, nb, yb, tb);                           \
-                s += nb * k;                                                            \
-                n -= nb * k;                                                            \
-                for (i = 0; i < nb; i++)                                                \
-                    emit_output(h, yb[i], tb[i]);                                       \
-            } while (n >= k);                                                           \
-            continue;                                                                   \
+            nb = n / k;                                                                 \
+            if (nb > FEED_BATCH)                                                        \
+                nb = FEED_BATCH;                                                        \
+            h->rejected += BLOCKS(&h->fe, s, nb, yb, tb);                               \
+            s += nb * k;                                                                \
+            n -= nb * k;                                                                \
+        } else {                                                                        \
+            if (k > n)                                                                  \
+                k = n;                                                                  \
+            h->rejected += RUN(&h->fe, s, k);                                           \
+            s += k;                                                                     \
+            n -= k;                                                                     \
+            if (h->fe.j == nblk) {                                                      \
+                yb[0] = mmg_frontend_block_end(&h->fe, &tb[0]);                         \
+                nb = 1;                                                                 \
+            }                                                                           \
         }                                                                               \
-        if (k > n)                                                                      \
-            k = n;                                                                      \
-        bad = RUN(&h->fe, s, k);                                                        \
-        h->rejected += bad;                                                             \
-        s += k;                                                                         \
-        n -= k;                                                                         \
-        if (h->fe.j == nblk) {                                                          \
-            int tainted;                                                                \
-            mmg_cplx y = mmg_frontend_block_end(&h->fe, &tainted);                      \
-            emit_output(h, y, tainted);                                                 \
-        }                                                                               \
+        for (i = 0; i < nb; i++)                                                        \
+            emit_output(h, yb[i], tb[i]);                                               \
     }                                                                                   \
     return MMG_OK
 

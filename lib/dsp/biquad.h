@@ -38,25 +38,23 @@ double mmg_iir_slowest_rate(const mmg_iir *d, double fs);
 
 void mmg_iir_reset(mmg_iir_state *st);
 
-/* One complex sample through the cascade. */
+/* One complex sample through the cascade (re and im: the same operations,
+ * written out side by side so that they vectorize as a pair). */
 static inline mmg_cplx mmg_iir_step(const mmg_iir *d, mmg_iir_state *st, mmg_cplx x)
 {
-    int k;
-    double v[2];
-    v[0] = x.re;
-    v[1] = x.im;
-    for (k = 0; k < d->sections; k++) {
+    double vr = x.re, vi = x.im;
+    int k, n = d->sections;
+    for (k = 0; k < n; k++) {
         const mmg_biquad *c = &d->s[k];
-        int ch;
-        for (ch = 0; ch < 2; ch++) {
-            double in = v[ch];
-            double y = c->b0 * in + st->w1[k][ch];
-            st->w1[k][ch] = c->b1 * in - c->a1 * y + st->w2[k][ch];
-            st->w2[k][ch] = c->b2 * in - c->a2 * y;
-            v[ch] = y;
-        }
+        double yr = c->b0 * vr + st->w1[k][0], yi = c->b0 * vi + st->w1[k][1];
+        st->w1[k][0] = c->b1 * vr - c->a1 * yr + st->w2[k][0];
+        st->w1[k][1] = c->b1 * vi - c->a1 * yi + st->w2[k][1];
+        st->w2[k][0] = c->b2 * vr - c->a2 * yr;
+        st->w2[k][1] = c->b2 * vi - c->a2 * yi;
+        vr = yr;
+        vi = yi;
     }
-    return mmg_c(v[0], v[1]);
+    return mmg_c(vr, vi);
 }
 
 #endif

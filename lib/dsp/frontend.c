@@ -125,9 +125,9 @@ void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, doub
 #define FE_INLINE static inline
 #endif
 
-FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted)
+FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted,
+                             const double wl[3][3], double g4)
 {
-    const double g4 = 4.0 * (double)((fe->n + 3) / 4);
     double t[6][MMG_FE_LANES], m[6];
     mmg_cplx P[3], y;
     int l, k, s;
@@ -142,9 +142,9 @@ FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], 
         t[5][l] = (j2 * a[1][l] - jb * a[3][l]) + 32.0 * a[5][l];
     }
     for (k = 0; k < 6; k++)
-        m[k] = (t[k][0] + t[k][1]) + (t[k][2] + t[k][3]);
+        m[k] = (t[k][0] + t[k][2]) + (t[k][1] + t[k][3]);
     for (s = 0; s < 3; s++) {
-        const double *w = fe->w[s];
+        const double *w = wl[s];
         double q[2];
         for (k = 0; k < 2; k++)
             q[k] = w[0] * m[k] + w[1] * m[2 + k] + w[2] * m[4 + k];
@@ -175,37 +175,13 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
     /* lanes without a sample in the last group take a zero step */
     for (l = (fe->n & 3) ? (fe->n & 3) : MMG_FE_LANES; l < MMG_FE_LANES; l++)
         FE_STEP(fe->acc, l, 0.0, 0.0);
-    y = fe_finish(fe, (const double(*)[MMG_FE_LANES])fe->acc, tainted);
+    y = fe_finish(fe, (const double(*)[MMG_FE_LANES])fe->acc, tainted,
+                  (const double(*)[3])fe->w, 4.0 * (double)((fe->n + 3) / 4));
     memset(fe->acc, 0, sizeof(fe->acc));
     return y;
 }
 
-/* The per-sample path. A rejected sample takes a zero step (the
- * integrators still advance); a flushed one (subnormal double) is mixed
- * as 0.0, exactly like the full-block loop does it. */
-#define FE_RUN_BODY(FLUSH)                                                              \
-    size_t bad = 0, i;                                                                  \
-    int j = fe->j;                                                                      \
-    for (i = 0; i < k; i++, j++) {                                                      \
-        double xv = (double)x[i], ur = 0.0, ui = 0.0;                                   \
-        if (!(fabs(xv) <= SAMPLE_MAX)) {                                                \
-            bad++;                                                                      \
-        } else {                                                                        \
-            if (FLUSH && !(fabs(xv) >= DBL_MIN))                                        \
-                xv = 0.0;                                                               \
-            ur = xv * fe->pc[j];                                                        \
-            ui = xv * fe->ps[j];                                                        \
-        }                                                                               \
-        FE_STEP(fe->acc, j & (MMG_FE_LANES - 1), ur, ui);                               \
-    }                                                                                   \
-    fe->j = j;                                                                          \
-    if (bad)                                                                            \
-        fe->missing = 1;                                                                \
-    return bad
 
-size_t mmg_frontend_run_f32(mmg_frontend *fe, const float *x, size_t k) { FE_RUN_BODY(0); }
-
-size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RUN_BODY(1); }
 
 /* The full-block loop: the 4 lanes side by side in local arrays (kept in
  * vector registers), the same per-lane operations as FE_STEP. It also sums
@@ -218,7 +194,7 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 #endif
 
 /* One group of 4 samples, lane l from XP[IDX(l)], table entries OFF + l. */
-#define FE_GROUP(XP, IDX, OFF, T, FLUSH, CHK)                                           \
+#define FE_GROUP(XP, IDX, OFF, T, CHK)                                                  \
     do {                                                                                \
         int l_;                                                                         \
         FE_UNROLL_LANES                                                                 \
@@ -226,8 +202,6 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
             T xt_ = (XP)[IDX(l_)];                                                      \
             double xv_ = (double)xt_;                                                   \
             double ur_, ui_;                                                            \
-            if (FLUSH)                                                                  \
-                xv_ = fabs(xv_) >= DBL_MIN ? xv_ : 0.0;                                 \
             ur_ = xv_ * pc[(OFF) + l_];                                                 \
             ui_ = xv_ * ps[(OFF) + l_];                                                 \
             if (CHK)                                                                    \
@@ -243,14 +217,12 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 
 /* The first group of a block: the integrators start from +0, and
  * 0 + u = u exactly (u = −0 gives +0: the same as the zero step's rule). */
-#define FE_GROUP0(XP, T, FLUSH, CHK)                                                    \
+#define FE_GROUP0(XP, T, CHK)                                                           \
     do {                                                                                \
         int l_;                                                                         \
         FE_UNROLL_LANES                                                                 \
         for (l_ = 0; l_ < MMG_FE_LANES; l_++) {                                         \
             double xv_ = (double)(XP)[l_];                                              \
-            if (FLUSH)                                                                  \
-                xv_ = fabs(xv_) >= DBL_MIN ? xv_ : 0.0;                                 \
             double ur_ = xv_ * pc[l_], ui_ = xv_ * ps[l_];                              \
             if (CHK)                                                                    \
                 a[6][l_] = fabs(ur_) + fabs(ui_);                                       \
@@ -293,6 +265,34 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 #define FE_ABS_float(v) fabsf(v)
 #define FE_ABS_double(v) fabs(v)
 
+/* Whether any of n doubles is subnormal (nonzero, |x| < 2^-1022): on the
+ * bits b = |x| (no floating-point operation touches a subnormal), the
+ * sign bit of (b − 2^52) & ~(b − 1) is set exactly for 1 <= b < 2^52. The
+ * fast loops take no subnormal input: such blocks go sample by sample,
+ * where the sample is taken as 0. */
+#define FE_SUBNORMAL_BODY                                                               \
+    uint64_t m[MMG_FE_LANES] = {0};                                                     \
+    int g, l;                                                                           \
+    for (g = 0; g < full; g++) {                                                        \
+        FE_UNROLL_LANES                                                                 \
+        for (l = 0; l < MMG_FE_LANES; l++) {                                            \
+            uint64_t b_;                                                                \
+            memcpy(&b_, &x[MMG_FE_LANES * g + l], sizeof(b_));                          \
+            b_ &= 0x7fffffffffffffffu;                                                  \
+            m[l] |= (b_ - 0x0010000000000000u) & ~(b_ - 1u);                            \
+        }                                                                               \
+    }                                                                                   \
+    for (l = MMG_FE_LANES * full; l < n; l++) {                                         \
+        uint64_t b_;                                                                    \
+        memcpy(&b_, &x[l], sizeof(b_));                                                 \
+        b_ &= 0x7fffffffffffffffu;                                                      \
+        m[0] |= (b_ - 0x0010000000000000u) & ~(b_ - 1u);                                \
+    }                                                                                   \
+    return (((m[0] | m[1]) | (m[2] | m[3])) >> 63) != 0
+
+static int fe_subnormal_f64(const double *x, int n, int full) { FE_SUBNORMAL_BODY; }
+static int fe_check_range_f64(const double *x, int n, int full) { FE_CHECK_BODY(double); }
+
 /* The integrator loop of one block into a[6][4] (a function of its own,
  * so that its vectorization does not depend on the code around it). */
 /* CHK: the range check inside the loop, on the products (a[6], summed by
@@ -303,20 +303,65 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
  * terms, Σ(|ur| + |ui|) >= |x|·(1 − 2^-50) for every sample x; NaN and Inf
  * stick; the padded lanes add ±0. A sum <= 1e30·(1 − 2^-48) thus proves
  * every sample finite and in range. */
-#define FE_INTEGRATE_BODY(T, FLUSH, CHK)                                                \
+#define FE_INTEGRATE_BODY(T, CHK)                                                \
     const double *pc = FE_ALIGNED(pc0), *ps = FE_ALIGNED(ps0);                          \
     const T *xw = x + n - MMG_FE_LANES;                                                 \
     const int full = n / MMG_FE_LANES, rem = n % MMG_FE_LANES;                         \
     int g;                                                                              \
-    FE_GROUP0(x, T, FLUSH, CHK); /* the first group sets the integrators (n >= 4) */   \
+    FE_GROUP0(x, T, CHK); /* the first group sets the integrators (n >= 4) */   \
+    FE_UNROLL(2)                                                                        \
     for (g = 1; g < full; g++)                                                          \
-        FE_GROUP(x + MMG_FE_LANES * g, FE_IDX0, MMG_FE_LANES * g, T, FLUSH, CHK);       \
+        FE_GROUP(x + MMG_FE_LANES * g, FE_IDX0, MMG_FE_LANES * g, T, CHK);       \
     if (rem == 1)                                                                       \
-        FE_GROUP(xw, FE_IDX1, MMG_FE_LANES * full, T, FLUSH, CHK);                      \
+        FE_GROUP(xw, FE_IDX1, MMG_FE_LANES * full, T, CHK);                      \
     else if (rem == 2)                                                                  \
-        FE_GROUP(xw, FE_IDX2, MMG_FE_LANES * full, T, FLUSH, CHK);                      \
+        FE_GROUP(xw, FE_IDX2, MMG_FE_LANES * full, T, CHK);                      \
     else if (rem == 3)                                                                  \
-        FE_GROUP(xw, FE_IDX3, MMG_FE_LANES * full, T, FLUSH, CHK)
+        FE_GROUP(xw, FE_IDX3, MMG_FE_LANES * full, T, CHK)
+
+/* The per-sample path (a block split across calls). A rejected sample
+ * takes a zero step (the integrators still advance); a flushed one
+ * (subnormal double) is mixed as 0.0, like the full-block loop does it.
+ * Four good samples starting at lane 0 take one group step on fe->acc:
+ * per lane the same operations as four single steps. */
+#define FE_RUN_BODY(T, FLUSH)                                                           \
+    size_t bad = 0, i = 0;                                                              \
+    int j = fe->j;                                                                      \
+    while (i < k) {                                                                     \
+        double xv, ur = 0.0, ui = 0.0;                                                  \
+        if ((j & (MMG_FE_LANES - 1)) == 0 && k - i >= MMG_FE_LANES &&                   \
+            FE_GOOD(x[i]) & FE_GOOD(x[i + 1]) & FE_GOOD(x[i + 2]) & FE_GOOD(x[i + 3]) && \
+            !(FLUSH && fe_subnormal_f64((const double *)(const void *)(x + i), 4, 1))) {  \
+            const double *pc = fe->pc + j, *ps = fe->ps + j;                            \
+            double(*a)[MMG_FE_LANES] = fe->acc;                                         \
+            FE_GROUP(x + i, FE_IDX0, 0, T, 0);                                   \
+            i += MMG_FE_LANES;                                                          \
+            j += MMG_FE_LANES;                                                          \
+            continue;                                                                   \
+        }                                                                               \
+        xv = (double)x[i];                                                              \
+        if (!(fabs(xv) <= SAMPLE_MAX)) {                                                \
+            bad++;                                                                      \
+        } else {                                                                        \
+            if (FLUSH && !(fabs(xv) >= DBL_MIN))                                        \
+                xv = 0.0;                                                               \
+            ur = xv * fe->pc[j];                                                        \
+            ui = xv * fe->ps[j];                                                        \
+        }                                                                               \
+        FE_STEP(fe->acc, j & (MMG_FE_LANES - 1), ur, ui);                               \
+        i++;                                                                            \
+        j++;                                                                            \
+    }                                                                                   \
+    fe->j = j;                                                                          \
+    if (bad)                                                                            \
+        fe->missing = 1;                                                                \
+    return bad
+
+#define FE_GOOD(v) (fabs((double)(v)) <= SAMPLE_MAX)
+
+size_t mmg_frontend_run_f32(mmg_frontend *fe, const float *x, size_t k) { FE_RUN_BODY(float, 0); }
+
+size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RUN_BODY(double, 1); }
 
 #define FE_CHECKED(a) ((a[6][0] + a[6][1]) + (a[6][2] + a[6][3]) <= SAMPLE_MAX * (1.0 - 0x1p-48))
 #define FE_CHECKED_NO(a) 1
@@ -329,12 +374,16 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
     const int n = fe->n;                                                                \
     const int fast = n >= MMG_FE_LANES && ((uintptr_t)fe->pc & 15u) == 0 &&             \
                      ((uintptr_t)fe->ps & 15u) == 0;                                    \
+    const double g4 = 4.0 * (double)((n + 3) / 4);                                      \
+    double wl[3][3];                                                                    \
     size_t bad = 0, b;                                                                  \
+    memcpy(wl, fe->w, sizeof(wl));                                                      \
     for (b = 0; b < nb; b++, x += n) {                                                  \
         double a[7][MMG_FE_LANES];                                                      \
         if (fast && fe->j == 0 && CHECK(x, n, n / MMG_FE_LANES) &&                      \
             (INTEGRATE(x, n, fe->pc, fe->ps, a), CHECKED(a))) {                         \
-            y[b] = fe_finish(fe, (const double(*)[MMG_FE_LANES])a, &tainted[b]);        \
+            y[b] = fe_finish(fe, (const double(*)[MMG_FE_LANES])a, &tainted[b],         \
+                             (const double(*)[3])wl, g4);                               \
         } else {                                                                        \
             bad += RUN(fe, x, (size_t)(n - fe->j));                                     \
             y[b] = mmg_frontend_block_end(fe, &tainted[b]);                             \
@@ -349,12 +398,15 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 #endif
 
 static int fe_check_f32(const float *x, int n, int full) { FE_CHECK_BODY(float); }
-static int fe_check_f64(const double *x, int n, int full) { FE_CHECK_BODY(double); }
+static int fe_check_f64(const double *x, int n, int full)
+{
+    return !fe_subnormal_f64(x, n, full) && fe_check_range_f64(x, n, full);
+}
 
 #define FE_BLOCKS_ARGS(T) mmg_frontend *fe, const T *x, size_t nb, mmg_cplx *y, int *tainted
 
-FE_NOINLINE static void fe_integrate_f32(FE_INTEGRATE_ARGS(float)) { FE_INTEGRATE_BODY(float, 0, 0); }
-FE_NOINLINE static void fe_integrate_f64(FE_INTEGRATE_ARGS(double)) { FE_INTEGRATE_BODY(double, 1, 0); }
+FE_NOINLINE static void fe_integrate_f32(FE_INTEGRATE_ARGS(float)) { FE_INTEGRATE_BODY(float, 0); }
+FE_NOINLINE static void fe_integrate_f64(FE_INTEGRATE_ARGS(double)) { FE_INTEGRATE_BODY(double, 0); }
 
 static size_t fe_blocks_f32(FE_BLOCKS_ARGS(float))
 {
@@ -371,14 +423,20 @@ static size_t fe_blocks_f64(FE_BLOCKS_ARGS(double))
 
 #define FE_NO_CHECK(x, n, full) 1
 
+FE_AVX2_FN static int fe_subnormal_f64_avx2(const double *x, int n, int full)
+{
+    FE_SUBNORMAL_BODY;
+}
+#define FE_NO_SUBNORMAL_AVX2(x, n, full) (!fe_subnormal_f64_avx2(x, n, full))
+
 FE_AVX2_FN FE_NOINLINE static void fe_integrate_f32_avx2(FE_INTEGRATE_ARGS(float))
 {
-    FE_INTEGRATE_BODY(float, 0, 1);
+    FE_INTEGRATE_BODY(float, 1);
 }
 
 FE_AVX2_FN FE_NOINLINE static void fe_integrate_f64_avx2(FE_INTEGRATE_ARGS(double))
 {
-    FE_INTEGRATE_BODY(double, 1, 1);
+    FE_INTEGRATE_BODY(double, 1);
 }
 
 FE_AVX2_FN static size_t fe_blocks_f32_avx2(FE_BLOCKS_ARGS(float))
@@ -388,7 +446,7 @@ FE_AVX2_FN static size_t fe_blocks_f32_avx2(FE_BLOCKS_ARGS(float))
 
 FE_AVX2_FN static size_t fe_blocks_f64_avx2(FE_BLOCKS_ARGS(double))
 {
-    FE_BLOCKS_BODY(double, FE_NO_CHECK, fe_integrate_f64_avx2, FE_CHECKED, mmg_frontend_run_f64);
+    FE_BLOCKS_BODY(double, FE_NO_SUBNORMAL_AVX2, fe_integrate_f64_avx2, FE_CHECKED, mmg_frontend_run_f64);
 }
 #endif
 

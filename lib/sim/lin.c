@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "sim/sim_internal.h"
+#include "sim/v2.h"
 
 #define TWO_PI 6.283185307179586476925286766559
 
@@ -341,8 +342,11 @@ int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_para
         vh *= omd->sa.w0 / nmd->sa.w0;
     L->xh[0] += xo - xn;
     L->xh[1] = vh + (xdo - xdn) / nmd->sa.w0;
-    if (xo != xn || xdo != xdn || nmd->force_gain > 0.0)
+    if ((xo != xn || xdo != xdn || nmd->force_gain > 0.0) && !L->h_on) {
+        /* the table tones are not advanced while h is off: start them here */
         L->h_on = 1;
+        tones_seed(s, L, nmd->a_g);
+    }
     set_h_threshold(L);
     return MMG_OK;
 }
@@ -369,11 +373,166 @@ static void anchor(mmg_sim *s)
 #define MMG_SIM_FORCE_INLINE static inline
 #endif
 
+#define NV 5 /* vectors of the fast path: 9 steady-state tones + the feedthrough */
+
+/* one step of the tones of a vector: t = d − λx, d = σt, x = σx + d */
+#define TONE_STEP(x, d, lam, sg)                                                        \
+    do {                                                                                \
+        mmg_v2 t_ = mmg_v2_sub(d, mmg_v2_mul(lam, x));                                  \
+        d = mmg_v2_mul(sg, t_);                                                         \
+        x = mmg_v2_add(mmg_v2_mul(sg, x), d);                                           \
+    } while (0)
+
 /* Samples up to the next anchor. Per sample: the steady-state tones, the
  * drive-transient tones (eq. (4), while it lasts), the propagator entries
- * and the noise draws, then every recurrence one step. JJ (table harmonics)
- * is a compile-time constant in the common cases, so the loops unroll. */
-MMG_SIM_FORCE_INLINE void run_block_j(mmg_sim *s, double *restrict out, size_t n, const int JJ)
+ * and the noise draws, then every recurrence one step. The fast path keeps
+ * the tone states in pairs (v2.h) of fixed number (NV pairs; JJ <= 3
+ * harmonics known at compile time) so that they stay in registers; unused
+ * lanes hold zero tones. The summation order is fixed (a tree over the
+ * pairs), so the result is the same with or without vector instructions. */
+MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, const int JJ)
+{
+    mmg_sim_lin *L = &s->lin;
+    const mmg_sim_bank *ssb = &L->ssb, *fbb = &L->fbb;
+    mmg_sim_ttab *tt = &L->tt;
+    const mmg_sim_tab *tab = &L->tab;
+    mmg_cplx W = L->W, Wlast = W;
+    const mmg_cplx sW = L->wstep;
+    const int tr_on = L->tr_on, h_on = L->h_on, ntr = L->ntr, nss = ssb->n;
+    const double sig = s->p.noise_sigma, g = s->md.force_gain, dc = s->p.dc_offset;
+    const int noise = g > 0.0;
+    double x0 = L->xh[0], x1 = L->xh[1], alpha = s->last_alpha;
+    double lane[4][2 * NV];
+    mmg_v2 vx[NV], vd[NV], vl[NV], vs[NV];
+    mmg_v2 tx[3][4], td[3][4], tl[3], ts[3];
+    const mmg_v2 c01 = mmg_v2_set(tab->c0[0], tab->c0[1]), c23 = mmg_v2_set(tab->c0[2], tab->c0[3]);
+    const mmg_v2 c45 = mmg_v2_set(tab->c0[4], tab->c0[5]), c6 = mmg_v2_set(tab->c0[6], 0.0);
+    size_t i;
+    int k, j, q;
+
+    /* lanes 0..8: steady-state tones, lane 9: feedthrough; zero tones elsewhere */
+    for (k = 0; k < 2 * NV; k++) {
+        const mmg_sim_bank *b = k < 2 * NV - 1 ? ssb : fbb;
+        int m = k < 2 * NV - 1 ? k : 0;
+        int use = k < 2 * NV - 1 ? k < nss : fbb->n > 0;
+        lane[0][k] = use ? b->x[m] : 0.0;
+        lane[1][k] = use ? b->d[m] : 0.0;
+        lane[2][k] = use ? b->lam[m] : 0.0;
+        lane[3][k] = use ? b->fl[m] : 1.0;
+    }
+    for (k = 0; k < NV; k++) {
+        vx[k] = mmg_v2_set(lane[0][2 * k], lane[0][2 * k + 1]);
+        vd[k] = mmg_v2_set(lane[1][2 * k], lane[1][2 * k + 1]);
+        vl[k] = mmg_v2_set(lane[2][2 * k], lane[2][2 * k + 1]);
+        vs[k] = mmg_v2_set(lane[3][2 * k], lane[3][2 * k + 1]);
+    }
+    for (j = 0; j < JJ; j++) {
+        const double *x = tt->x[j + 1], *d = tt->d[j + 1];
+        tl[j] = mmg_v2_set(tt->lam[j + 1], tt->lam[j + 1]);
+        ts[j] = mmg_v2_set(tt->fl[j + 1], tt->fl[j + 1]);
+        for (q = 0; q < 3; q++) {
+            tx[j][q] = mmg_v2_set(x[2 * q], x[2 * q + 1]);
+            td[j][q] = mmg_v2_set(d[2 * q], d[2 * q + 1]);
+        }
+        tx[j][3] = mmg_v2_set(x[6], 0.0);
+        td[j][3] = mmg_v2_set(d[6], 0.0);
+    }
+    for (i = 0; i < n; i++) {
+        double a, y;
+        mmg_v2 sum = mmg_v2_add(mmg_v2_add(vx[0], vx[1]), mmg_v2_add(vx[2], vx[3]));
+        a = (mmg_v2_lo(sum) + mmg_v2_hi(sum)) + mmg_v2_lo(vx[4]);
+        if (tr_on) {
+            for (k = 0; k < ntr; k++) {
+                a += L->trT[k].re;
+                L->trT[k] = mmg_cmul(L->trT[k], L->trR[k]);
+            }
+            Wlast = W;
+            W = mmg_cmul(W, sW);
+        }
+        if (h_on)
+            a += x0;
+        alpha = a;
+        y = a + mmg_v2_hi(vx[4]) + dc;
+        if (sig > 0.0)
+            y += sig * mmg_sim_rng_normal(&s->rng_pick);
+        out[i] = y;
+        if (h_on) {
+            /* Φ(θ_n) (and L(θ_n)): mean plus the harmonic tones */
+            mmg_v2 f01 = c01, f23 = c23;
+            double n0, n1;
+            for (j = 0; j < JJ; j++) {
+                f01 = mmg_v2_add(f01, tx[j][0]);
+                f23 = mmg_v2_add(f23, tx[j][1]);
+            }
+            n0 = mmg_v2_lo(f01) * x0 + mmg_v2_hi(f01) * x1;
+            n1 = mmg_v2_lo(f23) * x0 + mmg_v2_hi(f23) * x1;
+            if (noise) {
+                mmg_v2 f45 = c45, f6 = c6;
+                double z1 = mmg_sim_rng_normal(&s->rng_force);
+                double z2 = mmg_sim_rng_normal(&s->rng_force);
+                for (j = 0; j < JJ; j++) {
+                    f45 = mmg_v2_add(f45, tx[j][2]);
+                    f6 = mmg_v2_add(f6, tx[j][3]);
+                }
+                n0 += g * (mmg_v2_lo(f45) * z1);
+                n1 += g * (mmg_v2_hi(f45) * z1 + mmg_v2_lo(f6) * z2);
+                for (j = 0; j < JJ; j++) {
+                    TONE_STEP(tx[j][2], td[j][2], tl[j], ts[j]);
+                    TONE_STEP(tx[j][3], td[j][3], tl[j], ts[j]);
+                }
+            }
+            x0 = n0;
+            x1 = n1;
+            for (j = 0; j < JJ; j++) {
+                TONE_STEP(tx[j][0], td[j][0], tl[j], ts[j]);
+                TONE_STEP(tx[j][1], td[j][1], tl[j], ts[j]);
+            }
+        }
+        for (k = 0; k < NV; k++)
+            TONE_STEP(vx[k], vd[k], vl[k], vs[k]);
+    }
+    for (k = 0; k < NV; k++) {
+        lane[0][2 * k] = mmg_v2_lo(vx[k]);
+        lane[0][2 * k + 1] = mmg_v2_hi(vx[k]);
+        lane[1][2 * k] = mmg_v2_lo(vd[k]);
+        lane[1][2 * k + 1] = mmg_v2_hi(vd[k]);
+    }
+    for (k = 0; k < nss; k++) {
+        L->ssb.x[k] = lane[0][k];
+        L->ssb.d[k] = lane[1][k];
+    }
+    if (fbb->n > 0) {
+        L->fbb.x[0] = lane[0][2 * NV - 1];
+        L->fbb.d[0] = lane[1][2 * NV - 1];
+    }
+    if (h_on)
+        for (j = 0; j < JJ; j++) {
+            double *x = tt->x[j + 1], *d = tt->d[j + 1];
+            for (q = 0; q < 4; q++) {
+                x[2 * q] = mmg_v2_lo(tx[j][q]);
+                d[2 * q] = mmg_v2_lo(td[j][q]);
+                if (q < 3) {
+                    x[2 * q + 1] = mmg_v2_hi(tx[j][q]);
+                    d[2 * q + 1] = mmg_v2_hi(td[j][q]);
+                }
+            }
+        }
+    L->W = W;
+    L->xh[0] = x0;
+    L->xh[1] = x1;
+    s->n += n;
+    if (n > 0) {
+        /* truth of the last sample; the drive from its exact phase */
+        mmg_cplx ed = mmg_cmul(mmg_sim_phasor_exact(&s->ph_d, s->n - 1),
+                               mmg_cexpi(s->md.dev.drive_phase_rad));
+        s->last_alpha = alpha;
+        s->last_drive = ed.re + (tr_on ? Wlast.re : 0.0);
+    }
+}
+
+/* Any number of tones and harmonics: the same arithmetic on the arrays of
+ * the banks (slower; needed only for strong pumping at low sample rates). */
+static void run_generic(mmg_sim *s, double *restrict out, size_t n)
 {
     mmg_sim_lin *L = &s->lin;
     mmg_sim_bank *ssb = &L->ssb, *fbb = &L->fbb;
@@ -381,15 +540,15 @@ MMG_SIM_FORCE_INLINE void run_block_j(mmg_sim *s, double *restrict out, size_t n
     const mmg_sim_tab *tab = &L->tab;
     mmg_cplx W = L->W, Wlast = W;
     const mmg_cplx sW = L->wstep;
-    const int tr_on = L->tr_on, h_on = L->h_on, ntr = L->ntr;
+    const int tr_on = L->tr_on, h_on = L->h_on, ntr = L->ntr, J = tab->J;
     const double sig = s->p.noise_sigma, g = s->md.force_gain, dc = s->p.dc_offset;
-    const int noise = g > 0.0;
+    const int noise = g > 0.0, ne = noise ? 7 : 4;
     double x0 = L->xh[0], x1 = L->xh[1], alpha = s->last_alpha;
     size_t i;
+    int k, j, e;
 
     for (i = 0; i < n; i++) {
         double a = mmg_sim_bank_sum(ssb), y;
-        int k;
         if (tr_on) {
             for (k = 0; k < ntr; k++) {
                 a += L->trT[k].re;
@@ -406,34 +565,28 @@ MMG_SIM_FORCE_INLINE void run_block_j(mmg_sim *s, double *restrict out, size_t n
             y += sig * mmg_sim_rng_normal(&s->rng_pick);
         out[i] = y;
         if (h_on) {
-            /* Φ(θ_n) (and L(θ_n)): mean plus the harmonic tones */
-            double f0 = tab->c0[0], f1 = tab->c0[1], f2 = tab->c0[2], f3 = tab->c0[3], n0, n1;
-            int j;
-            for (j = 1; j <= JJ; j++) {
-                f0 += tt->x[j][0];
-                f1 += tt->x[j][1];
-                f2 += tt->x[j][2];
-                f3 += tt->x[j][3];
+            double f[MMG_SIM_TAB_E], n0, n1;
+            for (e = 0; e < ne; e++) {
+                f[e] = tab->c0[e];
+                for (j = 1; j <= J; j++)
+                    f[e] += tt->x[j][e];
             }
-            n0 = f0 * x0 + f1 * x1;
-            n1 = f2 * x0 + f3 * x1;
+            n0 = f[0] * x0 + f[1] * x1;
+            n1 = f[2] * x0 + f[3] * x1;
             if (noise) {
-                double f4 = tab->c0[4], f5 = tab->c0[5], f6 = tab->c0[6];
                 double z1 = mmg_sim_rng_normal(&s->rng_force);
                 double z2 = mmg_sim_rng_normal(&s->rng_force);
-                for (j = 1; j <= JJ; j++) {
-                    f4 += tt->x[j][4];
-                    f5 += tt->x[j][5];
-                    f6 += tt->x[j][6];
-                }
-                n0 += g * (f4 * z1);
-                n1 += g * (f5 * z1 + f6 * z2);
-                mmg_sim_ttab_step(tt, JJ, 7);
-            } else {
-                mmg_sim_ttab_step(tt, JJ, 4);
+                n0 += g * (f[4] * z1);
+                n1 += g * (f[5] * z1 + f[6] * z2);
             }
             x0 = n0;
             x1 = n1;
+            for (j = 1; j <= J; j++)
+                for (e = 0; e < ne; e++) {
+                    double t = tt->d[j][e] - tt->lam[j] * tt->x[j][e];
+                    tt->d[j][e] = tt->fl[j] * t;
+                    tt->x[j][e] = tt->fl[j] * tt->x[j][e] + tt->d[j][e];
+                }
         }
         mmg_sim_bank_step(ssb);
         mmg_sim_bank_step(fbb);
@@ -443,24 +596,26 @@ MMG_SIM_FORCE_INLINE void run_block_j(mmg_sim *s, double *restrict out, size_t n
     L->xh[1] = x1;
     s->n += n;
     if (n > 0) {
-        /* truth of the last sample; the drive from its exact phase */
-        mmg_cplx e = mmg_cmul(mmg_sim_phasor_exact(&s->ph_d, s->n - 1),
-                              mmg_cexpi(s->md.dev.drive_phase_rad));
+        mmg_cplx ed = mmg_cmul(mmg_sim_phasor_exact(&s->ph_d, s->n - 1),
+                               mmg_cexpi(s->md.dev.drive_phase_rad));
         s->last_alpha = alpha;
-        s->last_drive = e.re + (tr_on ? Wlast.re : 0.0);
+        s->last_drive = ed.re + (tr_on ? Wlast.re : 0.0);
     }
 }
 
 static void run_block(mmg_sim *s, double *out, size_t n)
 {
-    /* the default profile has J = 2 */
-    switch (s->lin.tab.J) {
-    case 0: run_block_j(s, out, n, 0); break;
-    case 1: run_block_j(s, out, n, 1); break;
-    case 2: run_block_j(s, out, n, 2); break;
-    case 3: run_block_j(s, out, n, 3); break;
-    default: run_block_j(s, out, n, s->lin.tab.J); break;
+    /* the default profile has 9 steady-state tones and J = 2 */
+    if (s->lin.ssb.n <= 2 * NV - 1) {
+        switch (s->lin.tab.J) {
+        case 0: run_fast(s, out, n, 0); return;
+        case 1: run_fast(s, out, n, 1); return;
+        case 2: run_fast(s, out, n, 2); return;
+        case 3: run_fast(s, out, n, 3); return;
+        default: break;
+        }
     }
+    run_generic(s, out, n);
 }
 
 void mmg__sim_lin_run(mmg_sim *s, double *out, size_t n)

@@ -13,7 +13,7 @@ static void form_of(double delta, double *fl, double *lam, double *cf, double *s
         *fl = 1.0;
         *cf = 2.0 * c2 * c2;
     } else {
-        /* x' = (−1)^n x, angle δ ∓ π: 4 sin²((δ ∓ π)/2) = 4 cos²(δ/2) */
+        /* sum form: λ' = 4 cos²(δ/2) */
         *fl = -1.0;
         *cf = 2.0 * k2 * k2;
     }
@@ -36,14 +36,12 @@ void mmg_sim_bank_init(mmg_sim_bank *b, int n, const mmg_cplx *amp, const int *k
         b->kd[i] = kd[i];
         b->kp[i] = kp[i];
         b->x[i] = b->d[i] = 0.0;
-        b->sg[i] = 1.0;
     }
 }
 
-/* At the seeding sample sg = 1 and x = Re T. Difference form:
- * d = x_n − x_{n−1} = Re(T(1 − e^{−iδ})), 1 − e^{−iδ} = 2sin²(δ/2) + i sin δ;
- * alternating form: x'_{n−1} = −x_{n−1}, so d = x_n + x_{n−1} = Re(T(1 + e^{−iδ})),
- * 1 + e^{−iδ} = 2cos²(δ/2) − i sin δ. Both without cancellation. */
+/* x = Re T and, difference form, d = x_n − x_{n−1} = Re(T(1 − e^{−iδ})),
+ * 1 − e^{−iδ} = 2sin²(δ/2) + i sin δ; sum form, d = x_n + x_{n−1} =
+ * Re(T(1 + e^{−iδ})), 1 + e^{−iδ} = 2cos²(δ/2) − i sin δ. No cancellation. */
 static void seed_one(mmg_cplx T, double fl, double cf, double sn, double *x, double *d)
 {
     *x = T.re;
@@ -60,7 +58,6 @@ void mmg_sim_bank_seed(mmg_sim_bank *b, mmg_cplx E, const mmg_cplx *pw)
             ph = mmg_cmul(ph, E);
         T = mmg_cmul(b->amp[i], ph);
         seed_one(T, b->fl[i], b->cf[i], b->sn[i], &b->x[i], &b->d[i]);
-        b->sg[i] = 1.0;
     }
 }
 
@@ -71,7 +68,6 @@ void mmg_sim_ttab_init(mmg_sim_ttab *t, const mmg_sim_tab *tab, mmg_u128 inc_p)
     for (j = 1; j <= tab->J; j++) {
         form_of(mmg_sim_angle(mmg_u128_mul(inc_p, (uint64_t)j)), &t->fl[j], &t->lam[j], &t->cf[j],
                 &t->sn[j]);
-        t->sg[j] = 1.0;
         for (e = 0; e < MMG_SIM_TAB_E; e++)
             t->x[j][e] = t->d[j][e] = 0.0;
     }
@@ -85,6 +81,5 @@ void mmg_sim_ttab_seed(mmg_sim_ttab *t, const mmg_sim_tab *tab, const mmg_cplx *
             mmg_cplx T = mmg_cmul(mmg_c(tab->re[j - 1][e], tab->im[j - 1][e]), pw[j]);
             seed_one(T, t->fl[j], t->cf[j], t->sn[j], &t->x[j][e], &t->d[j][e]);
         }
-        t->sg[j] = 1.0;
     }
 }

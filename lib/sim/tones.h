@@ -5,8 +5,10 @@
  * costs one multiplication and two additions per sample and, for |δ| <= π/2,
  * its rounding errors grow only linearly (~2 ulp of |A| per sample):
  *   d_n = x_n − x_{n−1},  d_{n+1} = d_n − λ x_n,  x_{n+1} = x_n + d_{n+1},  λ = 4 sin²(δ/2).
- * A tone with |δ| > π/2 is generated as x'_n = (−1)^n x_n, a tone of angle
- * δ − π·sgn δ, and multiplied back by a sign that flips every sample.
+ * A tone with |δ| > π/2 uses the sum form instead (s_n = x_n + x_{n−1},
+ * s_{n+1} = λ' x_n − s_n, x_{n+1} = s_{n+1} − x_n, λ' = 4 cos²(δ/2): the
+ * difference form of (−1)^n x_n). Both are
+ *   t = d − λx,  d ← σt,  x ← σx + d,  σ = +1 (difference) or −1 (sum).
  * (A complex rotation per tone would cost 4 multiplications, 2 additions.)
  * The states are re-seeded from the exact phases every MMG_SIM_TONE_ANCHOR
  * samples, so the error stays below 256·(2 ulp + the angle's 1 ulp), about
@@ -22,12 +24,11 @@
 #define MMG_SIM_NTONE (2 * MMG_HILL_KMAX + 1)
 #define MMG_SIM_TONE_ANCHOR 256u
 
-/* Tones Re(amp_i·e^{i(kd_i·Ω + kp_i·ω_m)t_n}), i < n: the value is sg·x,
- * sg flipping every sample (fl = −1) for the tones of |δ| > π/2. */
+/* Tones Re(amp_i·e^{i(kd_i·Ω + kp_i·ω_m)t_n}), i < n (x the value, fl = σ). */
 typedef struct mmg_sim_bank {
     int n;
     double x[MMG_SIM_NTONE], d[MMG_SIM_NTONE], lam[MMG_SIM_NTONE];
-    double sg[MMG_SIM_NTONE], fl[MMG_SIM_NTONE];
+    double fl[MMG_SIM_NTONE];
     mmg_cplx amp[MMG_SIM_NTONE];
     int kd[MMG_SIM_NTONE], kp[MMG_SIM_NTONE];
     double cf[MMG_SIM_NTONE], sn[MMG_SIM_NTONE]; /* seeding: 2sin²(δ/2) or 2cos²(δ/2); sin δ */
@@ -35,11 +36,11 @@ typedef struct mmg_sim_bank {
 
 /* The propagator-table entries as tones: entry e at sample n is
  * c0[e] + Σ_j Re(A_je·P_n^j), P_n = e^{iω_m t_n}; every entry of harmonic j
- * shares δ_j = j·ω_m·h (and its sign sg_j). */
+ * shares δ_j = j·ω_m·h (and its form fl_j = σ). */
 typedef struct mmg_sim_ttab {
     int J;
     double lam[MMG_SIM_TAB_J + 1], cf[MMG_SIM_TAB_J + 1], sn[MMG_SIM_TAB_J + 1];
-    double sg[MMG_SIM_TAB_J + 1], fl[MMG_SIM_TAB_J + 1];
+    double fl[MMG_SIM_TAB_J + 1];
     double x[MMG_SIM_TAB_J + 1][MMG_SIM_TAB_E], d[MMG_SIM_TAB_J + 1][MMG_SIM_TAB_E];
 } mmg_sim_ttab;
 
@@ -59,7 +60,7 @@ static inline double mmg_sim_bank_sum(const mmg_sim_bank *b)
     double s = 0.0;
     int i;
     for (i = 0; i < b->n; i++)
-        s += b->sg[i] * b->x[i];
+        s += b->x[i];
     return s;
 }
 
@@ -67,9 +68,9 @@ static inline void mmg_sim_bank_step(mmg_sim_bank *b)
 {
     int i;
     for (i = 0; i < b->n; i++) {
-        b->d[i] -= b->lam[i] * b->x[i];
-        b->x[i] += b->d[i];
-        b->sg[i] *= b->fl[i];
+        double t = b->d[i] - b->lam[i] * b->x[i];
+        b->d[i] = b->fl[i] * t;
+        b->x[i] = b->fl[i] * b->x[i] + b->d[i];
     }
 }
 

@@ -98,8 +98,12 @@ static double check_sums(const mmg_lsq *s, const ref *r, uint64_t n)
     int k;
     for (k = 0; k < MMG_LSQ_NACC; k++) {
         double exact = r->sum[k].hi + r->sum[k].lo, got = mmg_ksum_value(&s->acc[k]);
-        double gamma = 255.0 * U / (1.0 - 255.0 * U);
-        double bound = gamma * r->abs[k] + 2.0 * U * fabs(exact) + 1e-20 * r->abs[k];
+        double gamma = 256.0 * U / (1.0 - 256.0 * U);
+        double m = (double)(n / MMG_KSUM_BLOCK + 1);
+        /* docs/robustness.md: γ_B·Σ|x| + 2u|S| + 2M²u²·Σ|x|, plus the
+         * double-double reference's own error (< 4n·u²·Σ|x|) */
+        double bound = gamma * r->abs[k] + 2.0 * U * fabs(exact) +
+                       (2.0 * m * m + 4.0 * (double)n) * U * U * r->abs[k];
         double err = fabs(got - exact), perr = fabs(r->plain[k] - exact);
         double ratio = bound > 0.0 ? err / bound : (err > 0.0 ? HUGE_VAL : 0.0);
         if (!(err <= bound)) {
@@ -114,7 +118,7 @@ static double check_sums(const mmg_lsq *s, const ref *r, uint64_t n)
     }
     printf("# %11llu outputs: worst two-level error = %.3f of its bound; worst naive-sum error "
            "%.2e of Σ|x| (two-level bound %.2e of Σ|x|)\n",
-           (unsigned long long)n, worst, worst_plain, 255.0 * U);
+           (unsigned long long)n, worst, worst_plain, 256.0 * U);
     return worst;
 }
 
@@ -246,6 +250,12 @@ static void day_of_outputs(void **st)
         CHECK_LE(err, bnd);
     }
     printf("# worst two-level sum error over all checkpoints: %.3f of the bound\n", worst);
+    /* The bound is a proven worst case; the real error is far below it
+     * (0.001 of it measured, at every N from 2.7e5 to 1.728e8). A 50x
+     * margin over that catches a lost compensation, which the worst-case
+     * bound alone would not: with a plain outer sum the ratio was 0.033 at
+     * 2.7e5 outputs and 0.15 at 1.7e7, growing with N. */
+    CHECK_LE(worst, 0.02);
     free(tab);
     free(s);
     free(xs);

@@ -6,8 +6,9 @@
  * normally it checks determinism; under ThreadSanitizer
  * (tools/ci/50-tsan.sh) any data race in the library fails the test
  * (TSan exits non-zero). */
-#define _POSIX_C_SOURCE 200809L /* pthread barriers */
+#define _POSIX_C_SOURCE 200809L /* pthread barriers, sched_yield */
 #include <pthread.h>
+#include <sched.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -48,6 +49,7 @@ static void run_job(job *j)
     size_t n = (size_t)g_info.n, i = 0, cut = n * 2 / 5, next_snap = n / NSNAP;
     uint64_t rng = (uint64_t)j->id + 1u;
     int s = 0;
+    unsigned calls = 0;
     mmg *h;
     double *tmp = malloc(4096 * sizeof(double));
     note(j, mmg_create(&g_info.p.dev, &h));
@@ -78,6 +80,14 @@ static void run_job(job *j)
             note(j, mmg_feed_samples(h, g_data.f32 + i, k));
         }
         i += k;
+        /* TSan (clang 14, runtime v3) resets its shadow state every few
+         * thousand events and only sees a race whose two accesses fall
+         * between two resets; on a loaded machine a thread may run a whole
+         * time slice alone. Yielding interleaves the threads finely: an
+         * injected global counter in lib/ was then reported in 10 of 10
+         * runs (without: 4 of 10). */
+        if (++calls % 16u == 0)
+            sched_yield();
         if (i == cut) {
             note(j, mmg_set_position(h, 0.5 * (double)(j->id + 1)));
             if (j->id & 1)

@@ -52,39 +52,39 @@ typedef void (*breaker)(mmg_sim_params *);
 BRK(b_plant, p->plant = 3)
 BRK(b_plant_neg, p->plant = -1)
 BRK(b_rest, p->start_at_rest = 2)
-BRK(b_heading, p->heading_rad = NAN)
-BRK(b_beta, p->beta_rad = INFINITY)
+BRK(b_heading, p->heading_rad = (double)NAN)
+BRK(b_beta, p->beta_rad = (double)INFINITY)
 BRK(b_roll, p->roll_rad = PI / 2)
-BRK(b_pitch, p->pitch_rad = NAN)
+BRK(b_pitch, p->pitch_rad = (double)NAN)
 BRK(b_sigma, p->noise_sigma = -1e-3)
-BRK(b_sigma_nan, p->noise_sigma = NAN)
+BRK(b_sigma_nan, p->noise_sigma = (double)NAN)
 BRK(b_force, p->force_noise_density = -1.0)
-BRK(b_force_inf, p->force_noise_density = INFINITY)
-BRK(b_quad, p->quadrature_rad_s = NAN)
-BRK(b_fbre, p->feedthrough_re = INFINITY)
-BRK(b_fbim, p->feedthrough_im = NAN)
-BRK(b_dc, p->dc_offset = NAN)
-BRK(b_bias, p->bias_rad_s = INFINITY)
+BRK(b_force_inf, p->force_noise_density = (double)INFINITY)
+BRK(b_quad, p->quadrature_rad_s = (double)NAN)
+BRK(b_fbre, p->feedthrough_re = (double)INFINITY)
+BRK(b_fbim, p->feedthrough_im = (double)NAN)
+BRK(b_dc, p->dc_offset = (double)NAN)
+BRK(b_bias, p->bias_rad_s = (double)INFINITY)
 BRK(b_dq_low, p->drive_q = 0.5)
 BRK(b_dq_high, p->drive_q = 2e9)
-BRK(b_dq_nan, p->drive_q = NAN)
+BRK(b_dq_nan, p->drive_q = (double)NAN)
 BRK(b_inert0, p->inertia[0] = 0.0)
 BRK(b_inert_neg, p->inertia[2] = -1.0)
-BRK(b_inert_nan, p->inertia[1] = NAN)
+BRK(b_inert_nan, p->inertia[1] = (double)NAN)
 BRK(b_triangle, (p->inertia[0] = 1.0, p->inertia[1] = 1.0, p->inertia[2] = 2.5))
 BRK(b_no_gain, (p->inertia[0] = 1.0, p->inertia[1] = 2.0, p->inertia[2] = 1.0))
-BRK(b_rate_nan, p->base_rate[0] = NAN)
+BRK(b_rate_nan, p->base_rate[0] = (double)NAN)
 BRK(b_rate_big, p->base_rate[2] = 2e4)
-BRK(b_rdot_nan, p->base_rate_dot[1] = NAN)
+BRK(b_rdot_nan, p->base_rate_dot[1] = (double)NAN)
 BRK(b_rdot_eq7, p->base_rate_dot[1] = 1e-3)
 BRK(b_bfreq, p->beta_freq_hz = 100.0)
 BRK(b_bq, p->beta_q = 0.5)
 BRK(b_bratio, p->beta_pump_ratio = -1.0)
-BRK(b_bratio_nan, p->beta_pump_ratio = NAN)
+BRK(b_bratio_nan, p->beta_pump_ratio = (double)NAN)
 BRK(b_g0, p->drive_amplitude_rad = 0.0)
 BRK(b_g0_big, p->drive_amplitude_rad = 2.0)
 BRK(d_fs, p->device.sample_rate_hz = 7000.0)
-BRK(d_q, p->device.sense_q = NAN)
+BRK(d_q, p->device.sense_q = (double)NAN)
 BRK(d_pump, p->device.pump_depth = 0.01)
 BRK(d_size, p->device.struct_size = 8)
 BRK(d_beta_unstable, (p->plant = MMG_SIM_PLANT_EQ3, p->beta_pump_ratio = 3.0))
@@ -134,7 +134,7 @@ static void create_bad_input(void **st)
     p.struct_size = sizeof(p) + 8;
     assert_int_equal(mmg_sim_create(&p, &s), MMG_E_STRUCT_SIZE);
     p.struct_size = MMG_SIM_PARAMS_SIZE_V0;
-    p.beta_pump_ratio = NAN; /* beyond the prefix: not read, default used */
+    p.beta_pump_ratio = (double)NAN; /* beyond the prefix: not read, default used */
     assert_int_equal(mmg_sim_create(&p, &s), MMG_OK);
     mmg_sim_destroy(s);
     mmg_sim_destroy(NULL);
@@ -189,11 +189,11 @@ static void orientation_and_update_bad_input(void **st)
         assert_int_equal(mmg_sim_create(&p, &b), MMG_OK);
         assert_same_stream(a, b, 1000);
         assert_int_equal(mmg_sim_set_orientation(NULL, 0, 0, 0, 0), MMG_E_NULL);
-        assert_int_equal(mmg_sim_set_orientation(a, NAN, 0, 0, 0), MMG_E_RANGE);
-        assert_int_equal(mmg_sim_set_orientation(a, 0, INFINITY, 0, 0), MMG_E_RANGE);
+        assert_int_equal(mmg_sim_set_orientation(a, (double)NAN, 0, 0, 0), MMG_E_RANGE);
+        assert_int_equal(mmg_sim_set_orientation(a, 0, (double)INFINITY, 0, 0), MMG_E_RANGE);
         assert_int_equal(mmg_sim_set_orientation(a, 0, 0, PI / 2, 0), MMG_E_RANGE);
         assert_int_equal(mmg_sim_set_orientation(a, 0, 0, 0, -PI / 2), MMG_E_RANGE);
-        assert_int_equal(mmg_sim_set_orientation(a, 0, 0, NAN, 0), MMG_E_RANGE);
+        assert_int_equal(mmg_sim_set_orientation(a, 0, 0, (double)NAN, 0), MMG_E_RANGE);
         assert_int_equal(mmg_sim_update(NULL, &p), MMG_E_NULL);
         assert_int_equal(mmg_sim_update(a, NULL), MMG_E_NULL);
         q = p;

@@ -190,6 +190,39 @@ static void non_finite_samples(void **st)
     free(x);
 }
 
+/* Regression (found by the Python/Rust bindings' tests): whole blocks of
+ * non-finite samples must be counted for double input as for float input,
+ * whatever path (scalar or block) the front end takes. */
+static void nan_blocks_are_counted_f32_and_f64(void **st)
+{
+    static const size_t runs[] = {1, 49, 50, 51, 1000, 12345};
+    size_t k, i;
+    (void)st;
+    for (k = 0; k < sizeof(runs) / sizeof(runs[0]); k++) {
+        size_t n = runs[k];
+        double *d = malloc((n + 100) * sizeof(double));
+        float *f = malloc((n + 100) * sizeof(float));
+        mmg_azimuth a32, a64;
+        mmg *h32 = make(), *h64 = make();
+        for (i = 0; i < n + 100; i++) {
+            int bad = i >= 37 && i < 37 + n;
+            d[i] = bad ? (i % 3 ? (double)NAN : (i % 2 ? (double)INFINITY : 1e300)) : g_f64[i];
+            f[i] = bad ? (i % 3 ? NAN : INFINITY) : g_data.f32[i];
+        }
+        mmg_feed_samples_f64(h64, d, n + 100);
+        mmg_feed_samples(h32, f, n + 100);
+        get(h64, &a64);
+        get(h32, &a32);
+        assert_int_equal(a64.rejected, n);
+        assert_int_equal(a32.rejected, n);
+        assert_int_equal(a64.samples, n + 100);
+        mmg_destroy(h32);
+        mmg_destroy(h64);
+        free(d);
+        free(f);
+    }
+}
+
 /* After reset a handle behaves exactly like a fresh one. */
 static void reset_equivalence(void **st)
 {
@@ -350,6 +383,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(chunking_invariance),
         cmocka_unit_test(non_finite_samples),
+        cmocka_unit_test(nan_blocks_are_counted_f32_and_f64),
         cmocka_unit_test(reset_equivalence),
         cmocka_unit_test(caller_memory_and_no_allocation),
         cmocka_unit_test(errors_change_nothing),

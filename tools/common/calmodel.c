@@ -236,6 +236,12 @@ int mmg_calmodel_parse(const char *text, size_t len, mmg_calmodel_file *out, cha
     rc = 0;
 done:
     mmg_json_free(&doc);
+    if (rc && err) {
+        char *q;
+        for (q = err; errcap && *q; q++) /* one line, whatever the input's names contain */
+            if ((unsigned char)*q < 0x20)
+                *q = '?';
+    }
     return rc;
 }
 

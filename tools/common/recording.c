@@ -568,8 +568,14 @@ int mmg_rec_parse_sidecar(const char *text, size_t len, mmg_rec_sidecar *out, ch
         }
     rc = 0;
 done:
-    if (rc)
+    if (rc) {
+        char *q;
         set_err(err, errcap, "sidecar%s%s", strncmp(msg, "line ", 5) == 0 ? " " : ": ", msg);
+        /* one line, whatever the names in the input contain */
+        for (q = err; err && errcap && *q; q++)
+            if ((unsigned char)*q < 0x20)
+                *q = '?';
+    }
     mmg_json_free(&doc);
     return rc;
 }

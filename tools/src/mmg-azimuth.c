@@ -103,13 +103,20 @@ static double wrap2pi(double a)
     return r < 0.0 ? r + 2.0 * CLI_PI : r;
 }
 
+/* Degrees for display in [0, 360): a heading a hair below 2π must not print as "360.000". */
+static double disp_deg(double rad)
+{
+    double d = rad / CLI_DEG;
+    return d >= 359.9995 ? d - 360.0 : d;
+}
+
 static void progress(int tty, double frac, double t, const mmg_azimuth *az, int final)
 {
     char head[64];
     if (az->state == MMG_STATE_SETTLING || !isfinite(az->azimuth_rad))
         snprintf(head, sizeof(head), "heading --");
     else
-        snprintf(head, sizeof(head), "heading %7.3f deg +- %.3f", az->azimuth_rad / CLI_DEG,
+        snprintf(head, sizeof(head), "heading %7.3f deg +- %.3f", disp_deg(az->azimuth_rad),
                  az->sigma_rad / CLI_DEG);
     if (tty) {
         char bar[31];
@@ -679,9 +686,9 @@ int main(int argc, char **argv)
             if (az.state == MMG_STATE_SETTLING) {
                 printf("heading     no estimate yet: still settling after %.3f s\n", az.elapsed_s);
             } else {
-                printf("heading     %.3f deg +- %.3f deg (1 sigma)", az.azimuth_rad / CLI_DEG, az.sigma_rad / CLI_DEG);
+                printf("heading     %.3f deg +- %.3f deg (1 sigma)", disp_deg(az.azimuth_rad), az.sigma_rad / CLI_DEG);
                 if (az.flags & MMG_FLAG_AMBIGUOUS)
-                    printf("   [or %.3f deg: single direction, ambiguous]", az.azimuth_alt_rad / CLI_DEG);
+                    printf("   [or %.3f deg: single direction, ambiguous]", disp_deg(az.azimuth_alt_rad));
                 printf("\n");
             }
             printf("state       %s", cli_state_name(az.state));

@@ -32,18 +32,18 @@ import enum
 import math
 import threading
 from dataclasses import dataclass, field, fields
-from typing import Any, Dict, List, Mapping, NamedTuple, Optional, Tuple, Union
+from typing import Any, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 from . import _lib, errors
 from ._buffers import as_samples, numpy as _np
 from ._lib import EXPECTED_VERSION, check_version, runtime as _rt
 from .errors import *  # noqa: F401,F403 - re-exported
-from .errors import ClosedError, MmgError, RangeError, ThresholdError, error_class
+from .errors import ClosedError, MmgError
 
 __all__ = [
     "Gyrocompass", "Config", "Azimuth", "Output", "State", "Flag", "Method",
     "version", "version_info", "library_version", "strerror", "threshold", "footprint",
-    "check_config", "config_reason", "EXPECTED_VERSION", "MAX_POSITIONS", "ALIGNMENT",
+    "check_config", "config_reason", "check_version", "EXPECTED_VERSION", "MAX_POSITIONS", "ALIGNMENT",
     "MmgError",
 ]
 __all__ += [n for n in errors.__all__ if n not in __all__]

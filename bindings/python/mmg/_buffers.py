@@ -1,8 +1,8 @@
 """Turning caller data into (pointer, count) pairs for the C feeding
 functions, without copying where possible.
 
-Zero-copy: C-contiguous numpy float32/float64 arrays (read-only ones too)
-and writable C-contiguous buffers of C float/double (``array.array('f')``,
+Zero-copy: aligned C-contiguous numpy float32/float64 arrays (read-only
+ones too) and writable aligned C-contiguous buffers of C float/double (``array.array('f')``,
 ``memoryview(...).cast('d')``, ctypes arrays). Everything else is converted
 once: read-only or non-contiguous buffers are copied, other numeric data
 (integer arrays, lists, generators) becomes float64.
@@ -45,13 +45,13 @@ def _from_numpy(a: Any) -> Samples:
         raise TypeError("complex samples are not accepted: the sense pickoff is real")
     if kind not in "fiub":
         raise TypeError("samples must be numeric, got a numpy array of dtype %s" % a.dtype)
-    native = a.dtype.isnative
+    native = a.dtype.isnative and a.flags.aligned
     if a.dtype == _np.float32 and native and a.flags.c_contiguous:
         return Samples("f", a.ctypes.data if a.size else 0, a.size, a, False)
     if a.dtype == _np.float64 and native and a.flags.c_contiguous:
         return Samples("d", a.ctypes.data if a.size else 0, a.size, a, False)
     target = _np.float32 if a.dtype == _np.float32 else _np.float64
-    b = _np.ascontiguousarray(a, dtype=target).reshape(-1)
+    b = _np.array(a, dtype=target, order="C", copy=True).reshape(-1)  # a fresh, aligned copy
     return Samples("f" if target is _np.float32 else "d", b.ctypes.data if b.size else 0,
                    b.size, b, True)
 
@@ -62,7 +62,9 @@ def _address(m: memoryview, kind: str) -> Samples:
         return Samples(kind, 0, 0, None, False)
     if not m.readonly and m.c_contiguous:
         arr = (ctypes.c_char * m.nbytes).from_buffer(m)
-        return Samples(kind, ctypes.addressof(arr), n, (m, arr), False)
+        if ctypes.addressof(arr) % m.itemsize == 0:  # C needs aligned floats
+            return Samples(kind, ctypes.addressof(arr), n, (m, arr), False)
+        del arr
     raw = m.tobytes()  # C order; a copy
     arr = (ctypes.c_char * len(raw)).from_buffer_copy(raw)
     return Samples(kind, ctypes.addressof(arr), n, arr, True)
@@ -115,7 +117,7 @@ def writable_samples(obj: Any) -> Samples:
     """
     if _np is not None and isinstance(obj, _np.ndarray):
         if not obj.flags.writeable or not obj.flags.c_contiguous or not obj.dtype.isnative \
-                or obj.dtype not in (_np.float32, _np.float64):
+                or not obj.flags.aligned or obj.dtype not in (_np.float32, _np.float64):
             raise TypeError("out must be a writable C-contiguous float32 or float64 array")
         return Samples("f" if obj.dtype == _np.float32 else "d",
                        obj.ctypes.data if obj.size else 0, obj.size, obj, False)
@@ -123,4 +125,6 @@ def writable_samples(obj: Any) -> Samples:
     if m.readonly or not m.c_contiguous or (m.format not in _F32 and m.format not in _F64):
         raise TypeError("out must be a writable C-contiguous buffer of float or double")
     s = _address(m, "f" if m.format in _F32 else "d")
+    if s.copied:
+        raise TypeError("out must be aligned to its item size")
     return s

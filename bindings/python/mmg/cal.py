@@ -20,7 +20,7 @@ from dataclasses import dataclass, fields
 from typing import Any, List, Mapping, Optional, Sequence, Tuple, Union
 
 from . import Config, _lib
-from .errors import RangeError, ThresholdError
+from .errors import RangeError
 
 __all__ = ["Response", "Model", "TablePoint", "TableInfo", "steady", "model_init",
            "table_size", "build_table", "check_table", "table_point", "table_points"]

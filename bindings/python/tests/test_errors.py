@@ -67,6 +67,18 @@ def test_config_failure_leaves_no_object_behind():
 
 # -- NaN and out-of-range input ---------------------------------------------------------------
 
+@pytest.mark.parametrize("kind", ["f", "d"])
+@pytest.mark.parametrize("n", [7, 50, 1000])
+def test_nan_runs_are_all_counted(kind, n):
+    import array
+    with mmg.Gyrocompass() as g:            # float32 -> mmg_feed_samples, double -> _f64
+        g.feed(array.array(kind, [0.0] * 13))
+        g.feed(array.array(kind, [NAN] * n))
+        az = g.azimuth()
+    assert (az.samples, az.rejected) == (13 + n, n)
+    assert mmg.Flag.REJECTED in az.flags
+
+
 def test_nan_samples_are_rejected_not_fatal():
     with mmg.Gyrocompass() as g:
         assert g.feed([NAN, math.inf, -math.inf, 1e31, 0.0]) == 5

@@ -69,6 +69,8 @@ def test_every_input_kind_gives_the_same_result():
               np.frombuffer(x32.tobytes(), dtype=np.float32),          # read-only
               np.repeat(x32, 2)[::2],                                 # non-contiguous
               x32.astype(">f4"),                                      # byte-swapped
+              np.frombuffer(b"\0" + x32.tobytes(), dtype=np.float32, offset=1),  # misaligned
+              memoryview(bytearray(b"\0" + x32.tobytes()))[1:].cast("f"),       # misaligned
               x32.reshape(400, 1000)]                                 # 2-D, C order
     same64 = [x64, list(x64), tuple(x64.tolist()), array.array("d", x64.tobytes()),
               (float(v) for v in x32), memoryview(x64.copy())]
@@ -88,6 +90,10 @@ def test_numpy_contiguous_arrays_are_zero_copy():
         ro = np.frombuffer(a.tobytes(), dtype=dt)
         assert not ro.flags.writeable and as_samples(ro).address == ro.ctypes.data
         assert as_samples(a[::2]).copied
+        odd = np.frombuffer(b"\0" + a.tobytes(), dtype=dt, offset=1)
+        assert not odd.flags.aligned
+        c = as_samples(odd)
+        assert c.copied and c.address % np.dtype(dt).itemsize == 0
     ints = as_samples(np.arange(5, dtype=np.int16))
     assert ints.kind == "d" and ints.copied
     buf = array.array("f", [1.0, 2.0])
@@ -141,9 +147,7 @@ def test_output_ring():
         rest = g.read_output()
         assert len(rest) == 54 and g.read_output() == []
         g.feed([0.0] * 1000)
-        try:
-            import numpy  # noqa: F401
-        except ImportError:
+        if mmg._buffers.numpy is None:
             return
         arr = g.read_output(as_array=True)
         assert arr.dtype.names == ("t_s", "z_re", "z_im", "beta_rad") and len(arr) > 0

@@ -104,3 +104,39 @@ print(a.state.name, repr(a) == repr(b) and a.azimuth_rad == b.azimuth_rad)
     p = run_child(code)
     assert p.returncode == 0, p.stderr.decode()
     assert p.stdout.decode().split()[1] == "True"
+
+
+def _loaded_build_dir():
+    from pathlib import Path
+    lib = Path(mmg._lib.runtime.lib._name).resolve()
+    if lib.parent.name != "lib" or not (lib.parent / "cal").is_dir():
+        pytest.skip("the loaded libmmg is not in a meson build tree")
+    return lib.parent.parent
+
+
+def test_lookup_falls_back_to_the_build_tree():
+    build = _loaded_build_dir()
+    code = ("import mmg, mmg.sim\nmmg.sim.Simulator().close()\n"
+            "print(mmg._lib.runtime.lib._name)\nprint(mmg._lib.cal_library().lib._name)\n")
+    env = child_env(MMG_BUILD_DIR=str(build))
+    env.pop("MMG_LIBRARY", None)
+    env.pop("MMG_CAL_LIBRARY", None)
+    p = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr.decode()
+    rt, cal = p.stdout.decode().split()
+    assert rt == str(build / "lib" / "libmmg.so.0")
+    assert cal == str(build / "lib" / "cal" / "libmmg-cal.so.0")
+
+
+def test_lookup_falls_back_to_the_system_loader(tmp_path):
+    build = _loaded_build_dir()
+    env = child_env(MMG_BUILD_DIR=str(tmp_path / "nothing-here"),
+                    LD_LIBRARY_PATH="%s:%s" % (build / "lib", build / "lib" / "cal"))
+    env.pop("MMG_LIBRARY", None)
+    env.pop("MMG_CAL_LIBRARY", None)
+    code = "import mmg, mmg.cal\nprint(mmg.version(), mmg.cal.steady().stable)\n"
+    p = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr.decode()
+    assert p.stdout.decode().split() == [mmg.version(), "True"]
