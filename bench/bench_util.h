@@ -1,4 +1,7 @@
-/* Timing helpers of the benchmarks (monotonic clock, medians). */
+/* Timing helpers of the benchmarks (medians of CPU time).
+ *
+ * The process CPU time, not the wall clock: on a shared machine the wall
+ * clock also counts the time other processes hold the core. */
 #ifndef BENCH_UTIL_H
 #define BENCH_UTIL_H
 
@@ -8,7 +11,7 @@
 static double bench_now(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 

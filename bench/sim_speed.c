@@ -1,6 +1,7 @@
 /* Speed of the simulator: 60 s of the default profile (6e6 samples) with
- * increasing amounts of the measurement model switched on, median of 7 runs
- * (5 for eq. (3)). Usage: sim_speed [runs] */
+ * increasing amounts of the measurement model switched on; CPU time, median
+ * of `runs` runs (default 7; at most 3 for eq. (3), which is 10x slower).
+ * Usage: sim_speed [runs] */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,7 +1,10 @@
 /* The simulator against GSL's rk8pd (gsl_odeiv2, abs = rel tolerance
  * 1e-12) on 10 s of eq. (7), default profile, heading 30°, quadrature
- * 10·ω_E: time (median of >= 5 runs) and error against Hill's steady state
- * (lib/model/hill.c, phases in long double) over the last second.
+ * 10·ω_E: CPU time (median of >= 5 interleaved runs) and error against
+ * Hill's steady state (lib/model/hill.c, phases in long double) over the
+ * last second. GSL produces every sample with gsl_odeiv2_driver_apply; at
+ * this tolerance its steps would be about as long as a sample anyway, so it
+ * takes one rk8pd step (13 evaluations of the right-hand side) per sample.
  * Two starts: from rest (the transient has decayed by t = 9 s to e^{−(a−ε)·9}
  * = 7e-13 of its start) and on Hill's state at t = 0 (pure method error).
  * Usage: sim_vs_gsl [runs] */
@@ -76,14 +79,16 @@ static double run_gsl(eq7 *e, double *out, const double y0[2], long *steps)
         gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-12, 1e-12);
     double y[2] = {y0[0], y0[1]}, t = 0.0, t0 = bench_now(), t1;
     unsigned n;
+    long nsteps = 0;
     out[0] = y[0];
     for (n = 1; n < NS; n++) {
         if (gsl_odeiv2_driver_apply(d, &t, (double)n / FS, y) != GSL_SUCCESS)
             break;
+        nsteps += (long)d->n; /* steps taken by this call */
         out[n] = y[0];
     }
     t1 = bench_now();
-    *steps = (long)d->n;
+    *steps = nsteps;
     gsl_odeiv2_driver_free(d);
     return n == NS ? t1 - t0 : -1.0;
 }
@@ -153,7 +158,7 @@ int main(int argc, char **argv)
         ms = bench_median(ts, runs);
         if (tg[0] < 0.0 || ts[0] < 0.0)
             return 1;
-        printf("%-12s %-9s %12.4f %12.4f %14.3e   (%ld steps)\n", start ? "steady" : "from rest",
+        printf("%-12s %-9s %12.4f %12.4f %14.3e   (%ld rk8pd steps)\n", start ? "steady" : "from rest",
                "rk8pd", mg, tg[0], eg, steps);
         printf("%-12s %-9s %12.4f %12.4f %14.3e\n", start ? "steady" : "from rest", "mmg_sim", ms,
                ts[0], es);

@@ -28,3 +28,8 @@ if docs_py.found() and get_option('b_sanitize') == 'none'
     depends : [mmg_lib.get_shared_lib(), mmg_cal_lib.get_shared_lib()],
     suite : 'docs', timeout : 300)
 endif
+
+# The API reference's examples (compiled and run) and the documentation
+# pictures (regenerated into a temporary directory): docs/examples, docs/figures.
+subdir('examples')
+subdir('figures')

@@ -18,6 +18,9 @@
 #include "fuzz_table_cfg.h"
 #include "mmg/cal.h"
 #include "mmg/mmg.h"
+#ifdef MMG_FUZZ_HAVE_REC
+#include "recording.h"
+#endif
 
 typedef struct out {
     unsigned char b[8192];
@@ -365,16 +368,97 @@ static void table_seeds(void)
     table_seed("empty", 0, NULL, 0);
 }
 
+#ifdef MMG_FUZZ_HAVE_REC
+/* ---- sidecar: the JSON text itself -------------------------------------- */
+static void sidecar_file(const char *name, const mmg_rec_sidecar *sc, size_t cut)
+{
+    out o;
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    if (!f || mmg_rec_write_sidecar(f, sc) != 0 || fclose(f) != 0 || len > sizeof(o.b)) {
+        fprintf(stderr, "cannot write the sidecar %s\n", name);
+        exit(1);
+    }
+    o.n = 0;
+    bytes(&o, text, cut && cut < len ? cut : len);
+    save("sidecar", name, &o);
+    free(text);
+}
+
+static void sidecar_text(const char *name, const char *text)
+{
+    out o;
+    o.n = 0;
+    bytes(&o, text, strlen(text));
+    save("sidecar", name, &o);
+}
+
+static void sidecar_seeds(void)
+{
+    mmg_rec_sidecar *sc = malloc(sizeof(*sc));
+    if (!sc)
+        exit(1);
+    mmg_rec_sidecar_init(sc);
+    strcpy(sc->data, "run.f32");
+    sc->samples = 600000;
+    sidecar_file("default", sc, 0);
+
+    /* a simulated four-position run with truth, CSV, escapes in the strings */
+    sc->encoding = MMG_REC_CSV;
+    strcpy(sc->data, "dir/run \"one\".csv");
+    strcpy(sc->generator, "mmg-sim 0.1.0");
+    strcpy(sc->comment, "tab\there, newline\nthere, caf\xc3\xa9, \x01");
+    sc->samples = 12000000;
+    sc->nevents = 4;
+    {
+        int k;
+        for (k = 0; k < 4; k++) {
+            sc->events[k].index = (unsigned long long)k * 3000000u;
+            sc->events[k].beta_rad = 1.5707963267948966 * k;
+            sc->events[k].roll_rad = k == 2 ? 0.01 : 0.0;
+            sc->events[k].pitch_rad = k == 3 ? -0.02 : 0.0;
+            sc->events[k].truth_rate_rad_s = -3.0e-5 + 2e-5 * k;
+            sc->events[k].has_truth_rate = 1;
+        }
+    }
+    sc->truth.present = 1;
+    sc->truth.heading_rad = 2.391;
+    sc->truth.plant = 2;
+    sc->truth.seed = 18446744073709551615u;
+    sc->truth.noise_sigma = 0.01;
+    sc->truth.inertia[0] = sc->truth.inertia[1] = sc->truth.inertia[2] = 1.0;
+    sc->truth.drive_q = 1000.0;
+    sc->truth.drive_amplitude_rad = 0.01;
+    sc->config.method = MMG_METHOD_CENTER;
+    sc->config.output_ring = 64;
+    sc->config.decimation = 25;
+    sidecar_file("four_positions_truth", sc, 0);
+    sidecar_file("truncated", sc, 700);
+    free(sc);
+
+    sidecar_text("doc_example", /* docs/recording-format.md: "..." is an unknown field */
+                 "{\n  \"format\": \"mmg-recording\",\n  \"version\": 1,\n  \"data\": \"run.f32\",\n"
+                 "  \"encoding\": \"f32le\",\n  \"sample_rate_hz\": 100000,\n  \"samples\": 12000000,\n"
+                 "  \"config\": { \"sample_rate_hz\": 100000, \"drive_freq_hz\": 2000, \"...\": 1 }\n}\n");
+    sidecar_text("version2", "{\"format\": \"mmg-recording\", \"version\": 2}");
+    sidecar_text("not_json", "{\"format\": [1, 2,, 3]");
+    sidecar_text("deep", "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]");
+    sidecar_text("numbers", "{\"format\": \"mmg-recording\", \"version\": 1, \"samples\": 18446744073709551616, "
+                            "\"sample_rate_hz\": 1e999, \"x\": -0.0e-400}");
+}
+#endif
+
 int main(int argc, char **argv)
 {
-    static const char *dirs[] = {"config", "stream", "table"};
+    static const char *dirs[] = {"config", "stream", "table", "sidecar"};
     size_t i;
     if (argc != 2) {
         fprintf(stderr, "usage: gen_corpus OUTDIR\n");
         return 2;
     }
     g_root = argv[1];
-    for (i = 0; i < 3; i++) {
+    for (i = 0; i < sizeof(dirs) / sizeof(dirs[0]); i++) {
         char path[1024];
         snprintf(path, sizeof(path), "%s/%s", g_root, dirs[i]);
         if (mkdir(g_root, 0777) != 0 && errno != EEXIST)
@@ -385,5 +469,8 @@ int main(int argc, char **argv)
     config_seeds();
     stream_seeds();
     table_seeds();
+#ifdef MMG_FUZZ_HAVE_REC
+    sidecar_seeds();
+#endif
     return 0;
 }

@@ -7,6 +7,12 @@
 # (fuzz/corpus/<target>/) as ordinary tests, suite 'fuzz'.
 fuzz_targets = ['config', 'stream', 'table']
 fuzz_inc = include_directories('.')
+# (d) the recording sidecar parser of the tools (tools/meson.build defines
+# its sources when the tools are built)
+have_rec = is_variable('mmg_rec_sources')
+if have_rec
+  fuzz_targets += 'sidecar'
+endif
 
 if get_option('fuzzing')
   if cc.get_id() != 'clang'
@@ -22,23 +28,29 @@ if get_option('fuzzing')
     include_directories : [inc, libinc],
     c_args : mmg_c_args + ['-DMMG_STATIC', '-fsanitize=fuzzer-no-link'] + fuzz_hard,
     dependencies : libm)
+  if have_rec
+    fuzz_rec_lib = static_library('mmg_fuzz_rec', mmg_rec_sources,
+      include_directories : [inc, mmg_rec_inc],
+      c_args : ['-DMMG_STATIC', '-fsanitize=fuzzer-no-link'] + fuzz_hard)
+  endif
 endif
 
 foreach t : fuzz_targets
   seeds = meson.current_source_dir() / 'corpus' / t
   if get_option('fuzzing')
     exe = executable('fuzz_' + t, 'fuzz_@0@.c'.format(t),
-      include_directories : [inc, fuzz_inc],
+      include_directories : [inc, fuzz_inc] + (t == 'sidecar' ? [mmg_rec_inc] : []),
       c_args : ['-fsanitize=fuzzer', '-DMMG_STATIC'] + fuzz_hard,
       link_args : ['-fsanitize=fuzzer'],
-      link_with : fuzz_lib, dependencies : libm)
+      link_with : (t == 'sidecar' ? [fuzz_rec_lib] : []) + [fuzz_lib], dependencies : libm)
     # -runs=0: execute every corpus file once, no mutation (the 60 s
     # fuzzing is tools/ci/60-fuzz.sh)
     test('fuzz_' + t + ' corpus replay', exe, args : ['-runs=0', seeds], suite : 'fuzz',
       timeout : 120)
   else
     exe = executable('fuzz_' + t, 'fuzz_@0@.c'.format(t), 'standalone_main.c',
-      include_directories : fuzz_inc, dependencies : mmg_cal_static_dep)
+      include_directories : fuzz_inc,
+      dependencies : (t == 'sidecar' ? [mmg_rec_dep] : []) + [mmg_cal_static_dep])
     test('fuzz_' + t + ' corpus replay', exe, args : [seeds], suite : 'fuzz', timeout : 300)
   endif
 endforeach
@@ -46,7 +58,8 @@ endforeach
 # Seed generator: `ninja -C build fuzz-corpus` rewrites fuzz/corpus/.
 if not get_option('fuzzing')
   gen_corpus = executable('gen_corpus', 'gen_corpus.c', include_directories : fuzz_inc,
-    dependencies : mmg_cal_static_dep, build_by_default : false)
+    c_args : have_rec ? ['-DMMG_FUZZ_HAVE_REC'] : [],
+    dependencies : (have_rec ? [mmg_rec_dep] : []) + [mmg_cal_static_dep], build_by_default : false)
   run_target('fuzz-corpus', command : [gen_corpus, meson.current_source_dir() / 'corpus'])
 endif
 

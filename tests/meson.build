@@ -97,3 +97,9 @@ test('table', executable('test_table', 'unit/test_table.c', include_directories 
 test('fit', executable('test_fit', 'unit/test_fit.c', include_directories : test_inc,
     link_with : stream_io_lib, dependencies : test_deps + [synth_dep, mmg_cal_dep]),
   args : [e2e_streams], suite : 'unit', timeout : 300)
+
+# the front end's vectorized block loops (portable and AVX2 builds) give the
+# bits of its per-sample path (issue 7)
+test('frontend_fast', executable('test_frontend_fast', 'unit/test_frontend_fast.c',
+    include_directories : test_inc, dependencies : test_deps + [mmg_internal_dep]),
+  suite : 'unit', timeout : 300)

@@ -47,3 +47,30 @@ if sim_sources.length() > 0
       depends : [mmg_sim_exe, mmg_azimuth_exe, mmg_cal_exe])
   endif
 endif
+
+# mmg-bench (issue 7; docs/performance.md): throughput of the signal chain
+# against a naive double chain and liquid-dsp, create/steady times,
+# footprint, .text, subnormal input, accuracy, the simulator against GSL.
+# White-box (links the runtime's internals, the same code as libmmg.so).
+# liquid-dsp and GSL are optional, for this tool only.
+if sim_sources.length() > 0
+  mmg_bench_args = ['-DMMG_BENCH_LIBMMG="' + mmg_lib.get_shared_lib().full_path() + '"']
+  mmg_bench_deps = [mmg_cal_internal_dep]
+  mmg_bench_liquid = cc.find_library('liquid', has_headers : ['liquid/liquid.h'], required : false)
+  if mmg_bench_liquid.found()
+    mmg_bench_args += '-DMMG_BENCH_HAVE_LIQUID'
+    mmg_bench_deps += mmg_bench_liquid
+  endif
+  mmg_bench_gsl = dependency('gsl', required : false)
+  if mmg_bench_gsl.found()
+    mmg_bench_args += '-DMMG_BENCH_HAVE_GSL'
+    mmg_bench_deps += mmg_bench_gsl
+  endif
+  mmg_bench = executable('mmg-bench', 'src/mmg-bench.c', 'bench/util.c', 'bench/naive.c',
+    'bench/liquid_chain.c', 'bench/sim_gsl.c', 'bench/accuracy.c',
+    include_directories : include_directories('bench'), c_args : mmg_bench_args,
+    dependencies : mmg_bench_deps, install : true)
+  test('mmg-bench --help', mmg_bench, args : ['--help'], suite : 'tools')
+  test('mmg-bench --quick', mmg_bench, args : ['--quick'], suite : 'tools', timeout : 600,
+    is_parallel : false)
+endif

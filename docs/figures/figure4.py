@@ -27,6 +27,7 @@ import glob
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -51,6 +52,9 @@ def find_tools(arg):
 
 
 def run(cmd):
+    # MMG_TOOLS_WRAP: a wrapper for the tools (tools/tests/pyrun sets it to
+    # valgrind when the test runs under valgrind)
+    cmd = shlex.split(os.environ.get("MMG_TOOLS_WRAP", "")) + cmd
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
     if p.returncode != 0:
         sys.exit("figure4.py: %s failed (exit %d): %s" % (os.path.basename(cmd[0]), p.returncode,

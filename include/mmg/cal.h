@@ -58,6 +58,10 @@ typedef struct mmg_cal_response {
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_CONFIG for invalid
  *         fields; #MMG_E_THRESHOLD when unstable (out filled as described);
  *         #MMG_E_NUMERIC if Hill's system cannot be solved.
+ * @par Thread safety
+ * Thread-safe: no shared state (reads cfg, writes out); concurrent calls are fine.
+ * @par Example
+ * docs/examples/cal_steady.c
  */
 MMG_API int mmg_cal_steady(const mmg_config *cfg, mmg_cal_response *out);
 
@@ -111,6 +115,10 @@ typedef struct mmg_cal_model {
  * @param[in]  cfg    configuration whose sense/pump/scale values are used.
  * @param[out] model  model to fill.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE.
+ * @par Thread safety
+ * Thread-safe: reads cfg, writes model only.
+ * @par Example
+ * docs/examples/calibration.c
  */
 MMG_API int mmg_cal_model_init(const mmg_config *cfg, mmg_cal_model *model);
 
@@ -118,6 +126,10 @@ MMG_API int mmg_cal_model_init(const mmg_config *cfg, mmg_cal_model *model);
  * @brief Bytes of a table with this many grid points.
  * @param[in] points  grid points, 2 … 4096.
  * @return the size, or 0 for an invalid count.
+ * @par Thread safety
+ * Thread-safe: no shared state; concurrent calls are fine.
+ * @par Example
+ * docs/examples/cal_table.c
  */
 MMG_API size_t mmg_cal_table_size(unsigned points);
 
@@ -134,6 +146,11 @@ MMG_API size_t mmg_cal_table_size(unsigned points);
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_CONFIG (invalid
  *         config or model, e.g. non-increasing t); #MMG_E_THRESHOLD (a grid
  *         point is unstable); #MMG_E_BUFFER (cap too small; *len still set).
+ * @par Thread safety
+ * Thread-safe: reads cfg and model (and its point arrays), writes buf and len only;
+ * concurrent builds are fine.
+ * @par Example
+ * docs/examples/cal_table.c and docs/examples/calibration.c
  */
 MMG_API int mmg_cal_table_build(const mmg_config *cfg, const mmg_cal_model *model, void *buf,
                                 size_t cap, size_t *len);
@@ -181,6 +198,10 @@ typedef struct mmg_cal_table_info {
  * @param[in]  len   length in bytes.
  * @param[out] info  summary; the caller sets info->struct_size (may be NULL).
  * @return #MMG_OK or the distinct `MMG_E_CAL_*` code mmg_load_calibration() would give.
+ * @par Thread safety
+ * Thread-safe: reads blob only; several threads may check the same table at once.
+ * @par Example
+ * docs/examples/cal_table.c
  */
 MMG_API int mmg_cal_table_check(const void *blob, size_t len, mmg_cal_table_info *info);
 
@@ -191,6 +212,10 @@ MMG_API int mmg_cal_table_check(const void *blob, size_t len, mmg_cal_table_info
  * @param[in]  i     point index, < points.
  * @param[out] out   point; the caller sets out->struct_size.
  * @return #MMG_OK; `MMG_E_CAL_*`; #MMG_E_RANGE for i out of range; #MMG_E_NULL; #MMG_E_STRUCT_SIZE.
+ * @par Thread safety
+ * Thread-safe: reads blob only; several threads may decode the same table at once.
+ * @par Example
+ * docs/examples/cal_table.c
  */
 MMG_API int mmg_cal_table_point(const void *blob, size_t len, unsigned i, mmg_cal_point *out);
 
@@ -308,6 +333,11 @@ typedef struct mmg_cal_fit_result {
  *         nominal configuration); #MMG_E_RANGE (segment outside its run, too
  *         short, or overlapping); #MMG_E_UNIDENTIFIABLE; #MMG_E_NO_CONVERGENCE;
  *         #MMG_E_INCONSISTENT (χ²/dof above 25: the runs disagree).
+ * @par Thread safety
+ * Thread-safe: reads nominal and runs (the samples are not modified and may be shared with
+ * other threads), writes out; its working memory is allocated and freed inside the call.
+ * @par Example
+ * docs/examples/cal_fit.c
  */
 MMG_API int mmg_cal_fit(const mmg_config *nominal, const mmg_cal_run *runs, size_t nruns,
                         mmg_cal_fit_result *out);

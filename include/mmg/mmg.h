@@ -263,7 +263,10 @@ typedef struct mmg_output {
 /**
  * @brief Library version.
  * @return MMG_VERSION_NUMBER of the built library (MAJOR·10000 + MINOR·100 + PATCH).
- *         Thread-safe.
+ * @par Thread safety
+ * Thread-safe: call from any thread at any time.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API unsigned mmg_version(void);
 
@@ -271,7 +274,11 @@ MMG_API unsigned mmg_version(void);
  * @brief Text for an error code.
  * @param err  a value returned by any libmmg function.
  * @return a static, NUL-terminated English sentence; "unknown error" for an
- *         unknown code (never NULL). Thread-safe.
+ *         unknown code (never NULL).
+ * @par Thread safety
+ * Thread-safe: the strings are constant.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API const char *mmg_strerror(int err);
 
@@ -282,6 +289,10 @@ MMG_API const char *mmg_strerror(int err);
  * depth 0.001, scale 100, latitude 55.79°, method MODEL, target σ 0.1°.
  * @param[out] cfg  config to fill; its struct_size is set to sizeof(mmg_config).
  * @return #MMG_OK, or #MMG_E_NULL if cfg is NULL.
+ * @par Thread safety
+ * Thread-safe: writes cfg only.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API int mmg_config_init(mmg_config *cfg);
 
@@ -298,6 +309,11 @@ MMG_API int mmg_config_init(mmg_config *cfg);
  * @param[in]  cap  size of msg in bytes (0 allowed).
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_THRESHOLD for a pump
  *         at or above threshold; #MMG_E_CONFIG for any other invalid field.
+ * @par Thread safety
+ * Thread-safe: reads cfg and writes msg only; concurrent calls are fine, on the same cfg
+ * too.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API int mmg_config_check(const mmg_config *cfg, char *msg, size_t cap);
 
@@ -305,6 +321,10 @@ MMG_API int mmg_config_check(const mmg_config *cfg, char *msg, size_t cap);
  * @brief Bytes of memory a handle for this configuration needs.
  * @param[in] cfg  a valid configuration.
  * @return the size for mmg_create_in(), or 0 if cfg is NULL or invalid.
+ * @par Thread safety
+ * Thread-safe: reads cfg only.
+ * @par Example
+ * docs/examples/create_in.c
  */
 MMG_API size_t mmg_footprint(const mmg_config *cfg);
 
@@ -314,6 +334,11 @@ MMG_API size_t mmg_footprint(const mmg_config *cfg);
  * @param[out] out  receives the handle; set to NULL on failure.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_CONFIG;
  *         #MMG_E_THRESHOLD; #MMG_E_NOMEM.
+ * @par Thread safety
+ * Thread-safe: calls malloc() once (as thread-safe as the C library's malloc) and reads cfg;
+ * handles share no state.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API int mmg_create(const mmg_config *cfg, mmg **out);
 
@@ -329,6 +354,11 @@ MMG_API int mmg_create(const mmg_config *cfg, mmg **out);
  * @param[out] out   receives the handle (it points into mem); NULL on failure.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_ALIGN; #MMG_E_BUFFER; #MMG_E_STRUCT_SIZE;
  *         #MMG_E_CONFIG; #MMG_E_THRESHOLD.
+ * @par Thread safety
+ * Thread-safe for distinct buffers: writes mem only and reads cfg; two threads must not
+ * create handles in the same memory.
+ * @par Example
+ * docs/examples/create_in.c
  */
 MMG_API int mmg_create_in(void *mem, size_t size, const mmg_config *cfg, mmg **out);
 
@@ -336,6 +366,10 @@ MMG_API int mmg_create_in(void *mem, size_t size, const mmg_config *cfg, mmg **o
  * @brief Release a handle from mmg_create(). NULL and handles made by
  *        mmg_create_in() are accepted and do nothing.
  * @param[in] h  handle or NULL.
+ * @par Thread safety
+ * Must not overlap with any other call on the same handle; h is invalid afterwards.
+ * @par Example
+ * docs/examples/create.c
  */
 MMG_API void mmg_destroy(mmg *h);
 
@@ -347,6 +381,11 @@ MMG_API void mmg_destroy(mmg *h);
  * the handle behaves exactly like a freshly created one.
  * @param[in,out] h  handle.
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/feed.c
  */
 MMG_API int mmg_reset(mmg *h);
 
@@ -361,15 +400,30 @@ MMG_API int mmg_reset(mmg *h);
  * @param[in]     s  n samples, output units; may be NULL only if n is 0.
  * @param[in]     n  number of samples (0 allowed).
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/feed.c
  */
 MMG_API int mmg_feed_samples(mmg *h, const float *s, size_t n);
 
 /**
  * @brief Feed raw sense samples (double precision); as mmg_feed_samples().
+ *
+ * Samples of the same values give the same bits as through
+ * mmg_feed_samples(). A subnormal sample (nonzero, |s| < 2^-1022, which no
+ * float is) is taken as 0: it is not rejected, and it keeps subnormal
+ * arithmetic, ~100x slower on x86 cores, out of the stream path.
  * @param[in,out] h  handle.
  * @param[in]     s  n samples, output units; may be NULL only if n is 0.
  * @param[in]     n  number of samples (0 allowed).
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/feed.c
  */
 MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n);
 
@@ -384,6 +438,11 @@ MMG_API int mmg_feed_samples_f64(mmg *h, const double *s, size_t n);
  * @param[in]     body_angle_rad  β, clockwise from above, rad; finite, |β| ≤ 1e3.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE; #MMG_E_POSITIONS when a ninth
  *         distinct position (angle and attitude) is requested.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/positions.c
  */
 MMG_API int mmg_set_position(mmg *h, double body_angle_rad);
 
@@ -398,6 +457,11 @@ MMG_API int mmg_set_position(mmg *h, double body_angle_rad);
  * @param[in]     pitch_rad  pitch θ, rad; finite, |θ| < π/2.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE; #MMG_E_POSITIONS if the new
  *         attitude would make a ninth distinct position.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/attitude.c
  */
 MMG_API int mmg_set_attitude(mmg *h, double roll_rad, double pitch_rad);
 
@@ -408,12 +472,23 @@ MMG_API int mmg_set_attitude(mmg *h, double roll_rad, double pitch_rad);
  * was. The table's plant model replaces the configured sense parameters at
  * the temperature set by mmg_set_temperature() (initially the table's
  * reference temperature).
+ *
+ * The table is referenced, not copied: blob must stay valid and unchanged
+ * for as long as the handle uses it (until another table is loaded or the
+ * handle is destroyed; mmg_reset() keeps it). Flash is fine.
  * @param[in,out] h     handle.
  * @param[in]     blob  table bytes (docs/calibration-format.md).
  * @param[in]     len   length of blob in bytes.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_CAL_MAGIC; #MMG_E_CAL_VERSION;
  *         #MMG_E_CAL_TRUNCATED; #MMG_E_CAL_CRC; #MMG_E_CAL_FIELD;
  *         #MMG_E_CAL_MISMATCH; #MMG_E_THRESHOLD if a grid point is unstable.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * The table is only read: one table may be loaded into many handles, used from different
+ * threads.
+ * @par Example
+ * docs/examples/calibration.c
  */
 MMG_API int mmg_load_calibration(mmg *h, const void *blob, size_t len);
 
@@ -426,6 +501,11 @@ MMG_API int mmg_load_calibration(mmg *h, const void *blob, size_t len);
  * @param[in]     t_celsius  temperature, °C; finite and inside the table's axis.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE (non-finite); #MMG_E_NO_CALIBRATION;
  *         #MMG_E_TEMPERATURE (outside the table: never extrapolated).
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * @par Example
+ * docs/examples/calibration.c
  */
 MMG_API int mmg_set_temperature(mmg *h, double t_celsius);
 
@@ -437,19 +517,36 @@ MMG_API int mmg_set_temperature(mmg *h, double t_celsius);
  * @param[out] out  result; the caller sets out->struct_size first.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE (smaller than the pinned
  *         prefix ending at `positions`, or larger than this library knows).
+ * @par Thread safety
+ * Reads the handle only: concurrent calls of mmg_get_azimuth() and mmg_output_dropped() on
+ * one handle are safe, but not while another thread modifies it (the feed, set, load, reset,
+ * read_output and destroy calls).
+ * @par Example
+ * docs/examples/get_azimuth.c
  */
 MMG_API int mmg_get_azimuth(const mmg *h, mmg_azimuth *out);
 
 /**
  * @brief Read (and remove) the oldest decimated outputs z from the output ring.
  *
- * Needs mmg_config::output_ring > 0. When the ring is full the oldest output
- * is overwritten; mmg_output_dropped() tells how many were lost.
+ * Needs mmg_config::output_ring > 0 (with 0 nothing is ever queued and n
+ * always receives 0). When the ring is full the oldest output is overwritten;
+ * mmg_output_dropped() tells how many were lost. Outputs come at the
+ * decimated rate f_s/N, about 2 kHz on the default profile. z is divided by
+ * the chain's complex gain at DC only: its beat term still carries the
+ * chain's relative gain H(Δ)/H(0) (modulus ≈ 1, a lag of about 7.6°, i.e.
+ * 42 ms, on the default profile; docs/figures/circle.py compensates it).
  * @param[in,out] h    handle.
  * @param[out]    buf  room for cap outputs; may be NULL only if cap is 0.
  * @param[in]     cap  capacity of buf, in outputs.
  * @param[out]    n    receives the number of outputs written to buf.
  * @return #MMG_OK; #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the handle: calls on one handle must not overlap with any other call on it
+ * (mmg_get_azimuth() included); distinct handles may be used from different threads at once.
+ * (It removes the outputs it returns.)
+ * @par Example
+ * docs/examples/read_output.c
  */
 MMG_API int mmg_read_output(mmg *h, mmg_output *buf, size_t cap, size_t *n);
 
@@ -457,6 +554,12 @@ MMG_API int mmg_read_output(mmg *h, mmg_output *buf, size_t cap, size_t *n);
  * @brief Number of ring outputs overwritten before they were read.
  * @param[in] h  handle (NULL gives 0).
  * @return count since create/reset.
+ * @par Thread safety
+ * Reads the handle only: concurrent calls of mmg_get_azimuth() and mmg_output_dropped() on
+ * one handle are safe, but not while another thread modifies it (the feed, set, load, reset,
+ * read_output and destroy calls).
+ * @par Example
+ * docs/examples/read_output.c
  */
 MMG_API unsigned long long mmg_output_dropped(const mmg *h);
 
@@ -468,6 +571,8 @@ MMG_API unsigned long long mmg_output_dropped(const mmg *h);
  * @param[out] m_th  receives the threshold (dimensionless).
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_RANGE for
  *         non-positive or non-finite frequencies or Q.
+ * @par Thread safety
+ * Thread-safe: reads cfg only.
  */
 MMG_API int mmg_threshold(const mmg_config *cfg, double *m_th);
 

@@ -83,7 +83,9 @@ typedef struct mmg_sim_params {
     double dc_offset;
     /** Mechanical rate bias b_m, rad/s: F_r = scale·|…|·(Φ̇y + b_m). */
     double bias_rad_s;
-    /** PRNG seed (any value; 0 allowed). */
+    /** PRNG seed (any value; 0 allowed): xoshiro256++ seeded by SplitMix64, one stream each for
+     *  the pickoff noise and the force noise of each axis; the same seed gives the same random
+     *  numbers on every platform (docs/simulator.md). */
     uint64_t seed;
     /** Eq. (4)/(3): quality factor of the drive mode, a_γ = Ω/(2 Q_γ); > 0. Default 1000.
      *  The drive is simulated underdamped and at resonance (k_γ = C·Ω²), so finite, in (0.5, 1e9]. */
@@ -151,6 +153,10 @@ typedef struct mmg_sim_truth {
  *        α axis (beta_freq_hz = beta_q = 0, beta_pump_ratio = 1), γ0 = 0.01 rad.
  * @param[out] p  parameters; struct_size is set.
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Thread-safe: writes p only.
+ * @par Example
+ * docs/examples/sim.c
  */
 MMG_API int mmg_sim_params_init(mmg_sim_params *p);
 
@@ -163,30 +169,48 @@ MMG_API int mmg_sim_params_init(mmg_sim_params *p);
  *         filter and ring fields are not checked); #MMG_E_THRESHOLD also for an unstable
  *         β axis (eq. (3)); #MMG_E_NOMEM; #MMG_E_NUMERIC if the exact propagator cannot
  *         be tabulated (extreme pump depth at a low sample rate).
+ * @par Thread safety
+ * Thread-safe: allocates the simulator and reads p; simulators share no state.
+ * @par Example
+ * docs/examples/sim.c
  */
 MMG_API int mmg_sim_create(const mmg_sim_params *p, mmg_sim **out);
 
 /**
  * @brief Release a simulator (NULL allowed).
  * @param[in] s  simulator or NULL.
+ * @par Thread safety
+ * Must not overlap with any other call on the same simulator.
+ * @par Example
+ * docs/examples/sim.c
  */
 MMG_API void mmg_sim_destroy(mmg_sim *s);
 
 /**
  * @brief Generate the next n samples (double precision).
  * @param[in,out] s    simulator.
- * @param[out]    out  n samples, output units.
+ * @param[out]    out  n samples, output units; may be NULL only if n is 0.
  * @param[in]     n    count (0 allowed).
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the simulator: calls on one simulator must not overlap; distinct simulators may
+ * run in different threads at once.
+ * @par Example
+ * docs/examples/sim.c
  */
 MMG_API int mmg_sim_generate(mmg_sim *s, double *out, size_t n);
 
 /**
  * @brief Generate the next n samples, rounded to single precision.
  * @param[in,out] s    simulator.
- * @param[out]    out  n samples, output units.
+ * @param[out]    out  n samples, output units; may be NULL only if n is 0.
  * @param[in]     n    count (0 allowed).
  * @return #MMG_OK or #MMG_E_NULL.
+ * @par Thread safety
+ * Modifies the simulator: calls on one simulator must not overlap; distinct simulators may
+ * run in different threads at once.
+ * @par Example
+ * docs/examples/feed.c
  */
 MMG_API int mmg_sim_generate_f32(mmg_sim *s, float *out, size_t n);
 
@@ -199,6 +223,11 @@ MMG_API int mmg_sim_generate_f32(mmg_sim *s, float *out, size_t n);
  * @param[in]     roll_rad     φ, rad, |φ| < π/2.
  * @param[in]     pitch_rad    θ, rad, |θ| < π/2.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_RANGE.
+ * @par Thread safety
+ * Modifies the simulator: calls on one simulator must not overlap; distinct simulators may
+ * run in different threads at once.
+ * @par Example
+ * docs/examples/sim.c and docs/examples/positions.c
  */
 MMG_API int mmg_sim_set_orientation(mmg_sim *s, double heading_rad, double beta_rad,
                                     double roll_rad, double pitch_rad);
@@ -212,9 +241,16 @@ MMG_API int mmg_sim_set_orientation(mmg_sim *s, double heading_rad, double beta_
  * @param[in]     p  new parameters.
  * The plant, sample rate and drive frequency must equal the simulator's
  * (else #MMG_E_RANGE); seed and start_at_rest are ignored (the random
- * streams continue). On any error the simulator is unchanged.
+ * streams continue). Every other field is replaced, heading, β and attitude
+ * included (set them in p, or call mmg_sim_set_orientation() afterwards).
+ * On any error the simulator is unchanged.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_RANGE;
  *         mmg_config_check() codes; #MMG_E_NUMERIC as for mmg_sim_create().
+ * @par Thread safety
+ * Modifies the simulator: calls on one simulator must not overlap; distinct simulators may
+ * run in different threads at once.
+ * @par Example
+ * docs/examples/sim.c and docs/examples/cal_fit.c
  */
 MMG_API int mmg_sim_update(mmg_sim *s, const mmg_sim_params *p);
 
@@ -223,6 +259,11 @@ MMG_API int mmg_sim_update(mmg_sim *s, const mmg_sim_params *p);
  * @param[in]  s    simulator.
  * @param[out] out  filled; the caller sets out->struct_size.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE.
+ * @par Thread safety
+ * Reads the simulator only: concurrent mmg_sim_get_truth() calls are safe, but not while
+ * another thread modifies it.
+ * @par Example
+ * docs/examples/sim.c
  */
 MMG_API int mmg_sim_get_truth(const mmg_sim *s, mmg_sim_truth *out);
 

@@ -103,8 +103,13 @@ static inline void emit_output(mmg *h, mmg_cplx y, int tainted)
 
 /* Whole blocks go through the front end's vectorized block loop, up to
  * FEED_BATCH at a time; a block split across calls goes sample by sample
- * (bit-identical either way). */
+ * (bit-identical either way). The batch's outputs sit on the stack: small
+ * on the embedded targets, whose feed path must stay shallow. */
+#if defined(__x86_64__) || defined(__aarch64__)
 #define FEED_BATCH 16
+#else
+#define FEED_BATCH 4
+#endif
 
 #define FEED_BODY(RUN, BLOCKS)                                                          \
     const int nblk = h->fe.n;                                                           \

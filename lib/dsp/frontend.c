@@ -24,6 +24,37 @@
 #define FE_UNROLL(k)
 #endif
 #define FE_UNROLL_LANES FE_UNROLL(4)
+/* Per instruction set, the loop shape gcc vectorizes best: SSE2 (two lanes
+ * per register) from the plain lane loop, AVX2 (four) from the unrolled
+ * one (redefined for the AVX2 build below). The arithmetic is the same. */
+#define FE_LANE_PRAGMA
+#define FE_UNROLL_G
+/* accumulators in a local array copied out at the end, or in the caller's
+ * (again whichever gcc vectorizes: LOCAL for f32, PARAM for f64 AVX2) */
+#define FE_ACC_LOCAL double a[7][MMG_FE_LANES]
+#define FE_ACC_LOCAL_OUT(CHK) memcpy(out, a, (CHK) ? sizeof(a) : 6 * sizeof(a[0]))
+#define FE_ACC_PARAM double(*a)[MMG_FE_LANES] = out
+#define FE_ACC_PARAM_OUT(CHK) (void)0
+
+#if FE_AVX2
+#include <cpuid.h>
+
+/* AVX2 and the OS saving the ymm registers (cpuid leaves 1 and 7, xgetbv).
+ * Not __builtin_cpu_supports: that links libgcc's 4.5 KB CPU model. */
+static int fe_have_avx2(void)
+{
+    unsigned a, b, c, d, lo, hi;
+    if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & bit_OSXSAVE) || !(c & bit_AVX))
+        return 0;
+    __asm__ volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(0));
+    (void)hi;
+    if ((lo & 6u) != 6u) /* xmm and ymm state enabled */
+        return 0;
+    return __get_cpuid_count(7, 0, &a, &b, &c, &d) && (b & bit_AVX2) != 0;
+}
+#else
+static int fe_have_avx2(void) { return 0; }
+#endif
 
 #define PI 3.14159265358979323846
 #define SAMPLE_MAX 1e30
@@ -89,17 +120,13 @@ void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, doub
         fe->w[s][2] = c2 * norm;
     }
     fe->blk_inc = mmg_u128_mul(inc, (uint64_t)n);
-#if FE_AVX2
-    __builtin_cpu_init();
-    fe->vec = __builtin_cpu_supports("avx2") ? 1 : 0;
-#else
-    fe->vec = 0;
-#endif
+    fe->vec = (unsigned char)fe_have_avx2();
     fe->anchor_step = mmg_cexpi(-mmg_nco_angle(fe->blk_inc));
     mmg_frontend_reset(fe);
 }
 
-/* One lane step (the per-sample path, the block-end padding and, lane by
+/* ---- the per-sample path and the block end --------------------------------
+ * One lane step (the per-sample path, the block-end padding and, lane by
  * lane, the full-block loop all do exactly this). */
 #define FE_STEP(a, l, ur, ui)                                                           \
     do {                                                                                \
@@ -116,17 +143,20 @@ void mmg_frontend_init(mmg_frontend *fe, int n, mmg_u128 inc, double phi_d, doub
  * j = J_l − 4r, J_l = 4G + l, so (re and im alike; integer factors exact)
  *   M0 = Σ A_l,  M1 = Σ (J_l·A_l − 4·B_l),
  *   M2 = Σ ((J_l²·A_l − (8J_l + 16)·B_l) + 32·C_l),
- * each lane sum taken as (l0 + l1) + (l2 + l3). Lane by lane first, so
- * that it vectorizes like the integrator loop. Inlined into the block
- * functions (the lane sums stay in registers). */
+ * each lane sum taken as (l0 + l2) + (l1 + l3). Lane by lane first, so
+ * that it vectorizes like the integrator loop. One body, built once for
+ * the base instruction set and once for AVX2 (same bits). */
 #if defined(__GNUC__) || defined(__clang__)
 #define FE_INLINE static inline __attribute__((always_inline))
 #else
 #define FE_INLINE static inline
 #endif
 
-FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted,
-                             const double wl[3][3], double g4)
+#define FE_FINISH_ARGS                                                                  \
+    mmg_frontend *fe, const double a[6][MMG_FE_LANES], int *tainted, const double wl[3][3], \
+        double g4
+
+FE_INLINE mmg_cplx fe_finish_impl(FE_FINISH_ARGS)
 {
     double t[6][MMG_FE_LANES], m[6];
     mmg_cplx P[3], y;
@@ -168,6 +198,21 @@ FE_INLINE mmg_cplx fe_finish(mmg_frontend *fe, const double a[6][MMG_FE_LANES], 
     return y;
 }
 
+#if defined(__GNUC__) || defined(__clang__)
+#define FE_NOINLINE __attribute__((noinline))
+#else
+#define FE_NOINLINE
+#endif
+
+FE_NOINLINE static mmg_cplx fe_finish(FE_FINISH_ARGS)
+{
+    return fe_finish_impl(fe, a, tainted, wl, g4);
+}
+
+#if FE_AVX2
+#define FE_AVX2_FN __attribute__((target("avx2")))
+#endif
+
 mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
 {
     mmg_cplx y;
@@ -181,12 +226,12 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
     return y;
 }
 
-
-
-/* The full-block loop: the 4 lanes side by side in local arrays (kept in
- * vector registers), the same per-lane operations as FE_STEP. It also sums
- * |x| per lane: a sum of non-negative terms rounds monotonically, so a sum
- * <= 1e30 proves every sample finite and in range (NaN and Inf stick). */
+/* ---- the full-block loop ---------------------------------------------------
+ * The 4 lanes side by side (in vector registers), per lane the same
+ * operations as FE_STEP, on a block whose samples are all finite and in
+ * range (proved before or inside the loop, else the block takes the
+ * per-sample path). The table is 16-byte aligned (mmg_create lays it out
+ * so; checked at run time). */
 #if defined(__GNUC__) || defined(__clang__)
 #define FE_ALIGNED(p) ((const double *)__builtin_assume_aligned((p), 16))
 #else
@@ -197,7 +242,7 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
 #define FE_GROUP(XP, IDX, OFF, T, CHK)                                                  \
     do {                                                                                \
         int l_;                                                                         \
-        FE_UNROLL_LANES                                                                 \
+        FE_LANE_PRAGMA                                                                  \
         for (l_ = 0; l_ < MMG_FE_LANES; l_++) {                                         \
             T xt_ = (XP)[IDX(l_)];                                                      \
             double xv_ = (double)xt_;                                                   \
@@ -220,7 +265,7 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
 #define FE_GROUP0(XP, T, CHK)                                                           \
     do {                                                                                \
         int l_;                                                                         \
-        FE_UNROLL_LANES                                                                 \
+        FE_LANE_PRAGMA                                                                  \
         for (l_ = 0; l_ < MMG_FE_LANES; l_++) {                                         \
             double xv_ = (double)(XP)[l_];                                              \
             double ur_ = xv_ * pc[l_], ui_ = xv_ * ps[l_];                              \
@@ -235,17 +280,17 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
         }                                                                               \
     } while (0)
 
+/* The last, partial group reads the block's last 4 samples (in bounds),
+ * rotated so that lane l gets sample 4·full + l; the lanes past N read
+ * earlier samples of the block (finite: they are checked too), which
+ * meet table entries 0 and so give u = ±0, the same as a zero step (an
+ * integrator that starts at +0 never becomes −0, so ±0 addends leave it
+ * unchanged alike). */
 #define FE_IDX0(l) (l)
 #define FE_IDX1(l) (((l) + 3) & 3)
 #define FE_IDX2(l) (((l) + 2) & 3)
 #define FE_IDX3(l) (((l) + 1) & 3)
 
-/* The last, partial group reads the block's last 4 samples (in bounds),
- * rotated so that lane l gets sample 4·full + l; the lanes past N read
- * earlier samples of the block (finite: they are in the |x| sum), which
- * meet table entries 0 and so give u = ±0, the same as a zero step (an
- * integrator that starts at +0 never becomes −0, so ±0 addends leave it
- * unchanged alike). */
 /* Σ|x| over the block in 4 lanes: a sum of non-negative terms rounds
  * monotonically, so a sum <= 1e30 proves every sample finite and in range
  * (NaN and Inf stick). A loop of its own: it vectorizes more reliably
@@ -268,8 +313,7 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
 /* Whether any of n doubles is subnormal (nonzero, |x| < 2^-1022): on the
  * bits b = |x| (no floating-point operation touches a subnormal), the
  * sign bit of (b − 2^52) & ~(b − 1) is set exactly for 1 <= b < 2^52. The
- * fast loops take no subnormal input: such blocks go sample by sample,
- * where the sample is taken as 0. */
+ * fast loops take no subnormal input (see FE_FLUSH_BODY). */
 #define FE_SUBNORMAL_BODY                                                               \
     uint64_t m[MMG_FE_LANES] = {0};                                                     \
     int g, l;                                                                           \
@@ -293,9 +337,9 @@ mmg_cplx mmg_frontend_block_end(mmg_frontend *fe, int *tainted)
 static int fe_subnormal_f64(const double *x, int n, int full) { FE_SUBNORMAL_BODY; }
 static int fe_check_range_f64(const double *x, int n, int full) { FE_CHECK_BODY(double); }
 
-/* The integrator loop of one block into a[6][4] (a function of its own,
- * so that its vectorization does not depend on the code around it). */
-/* CHK: the range check inside the loop, on the products (a[6], summed by
+/* The integrator loop of one block into out[6][4] (a function of its own,
+ * so that its vectorization does not depend on the code around it).
+ * CHK: the range check inside the loop, on the products (a[6], summed by
  * the caller: the horizontal sum in here would keep gcc from vectorizing
  * the lane sums): for j < N,
  * |pc_j| + |ps_j| >= 1 − 2^-52 (a rounded unit phasor), so with the
@@ -303,21 +347,23 @@ static int fe_check_range_f64(const double *x, int n, int full) { FE_CHECK_BODY(
  * terms, Σ(|ur| + |ui|) >= |x|·(1 − 2^-50) for every sample x; NaN and Inf
  * stick; the padded lanes add ±0. A sum <= 1e30·(1 − 2^-48) thus proves
  * every sample finite and in range. */
-#define FE_INTEGRATE_BODY(T, CHK)                                                \
+#define FE_INTEGRATE_BODY(T, CHK, ACC)                                                  \
     const double *pc = FE_ALIGNED(pc0), *ps = FE_ALIGNED(ps0);                          \
+    FE_ACC_##ACC;                                                                       \
     const T *xw = x + n - MMG_FE_LANES;                                                 \
-    const int full = n / MMG_FE_LANES, rem = n % MMG_FE_LANES;                         \
+    const int full = n / MMG_FE_LANES, rem = n % MMG_FE_LANES;                          \
     int g;                                                                              \
-    FE_GROUP0(x, T, CHK); /* the first group sets the integrators (n >= 4) */   \
-    FE_UNROLL(2)                                                                        \
+    FE_GROUP0(x, T, CHK); /* n >= 4: sets the integrators */                            \
+    FE_UNROLL_G                                                                         \
     for (g = 1; g < full; g++)                                                          \
-        FE_GROUP(x + MMG_FE_LANES * g, FE_IDX0, MMG_FE_LANES * g, T, CHK);       \
+        FE_GROUP(x + MMG_FE_LANES * g, FE_IDX0, MMG_FE_LANES * g, T, CHK);              \
     if (rem == 1)                                                                       \
-        FE_GROUP(xw, FE_IDX1, MMG_FE_LANES * full, T, CHK);                      \
+        FE_GROUP(xw, FE_IDX1, MMG_FE_LANES * full, T, CHK);                             \
     else if (rem == 2)                                                                  \
-        FE_GROUP(xw, FE_IDX2, MMG_FE_LANES * full, T, CHK);                      \
+        FE_GROUP(xw, FE_IDX2, MMG_FE_LANES * full, T, CHK);                             \
     else if (rem == 3)                                                                  \
-        FE_GROUP(xw, FE_IDX3, MMG_FE_LANES * full, T, CHK)
+        FE_GROUP(xw, FE_IDX3, MMG_FE_LANES * full, T, CHK);                             \
+    FE_ACC_##ACC##_OUT(CHK)
 
 /* The per-sample path (a block split across calls). A rejected sample
  * takes a zero step (the integrators still advance); a flushed one
@@ -331,10 +377,10 @@ static int fe_check_range_f64(const double *x, int n, int full) { FE_CHECK_BODY(
         double xv, ur = 0.0, ui = 0.0;                                                  \
         if ((j & (MMG_FE_LANES - 1)) == 0 && k - i >= MMG_FE_LANES &&                   \
             FE_GOOD(x[i]) & FE_GOOD(x[i + 1]) & FE_GOOD(x[i + 2]) & FE_GOOD(x[i + 3]) && \
-            !(FLUSH && fe_subnormal_f64((const double *)(const void *)(x + i), 4, 1))) {  \
+            !(FLUSH && fe_subnormal_f64((const double *)(const void *)(x + i), 4, 1))) { \
             const double *pc = fe->pc + j, *ps = fe->ps + j;                            \
             double(*a)[MMG_FE_LANES] = fe->acc;                                         \
-            FE_GROUP(x + i, FE_IDX0, 0, T, 0);                                   \
+            FE_GROUP(x + i, FE_IDX0, 0, T, 0);                                          \
             i += MMG_FE_LANES;                                                          \
             j += MMG_FE_LANES;                                                          \
             continue;                                                                   \
@@ -368,9 +414,13 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
 
 #define FE_INTEGRATE_ARGS(T)                                                            \
     const T *restrict x, int n, const double *restrict pc0, const double *restrict ps0, \
-        double a[restrict 7][MMG_FE_LANES]
+        double out[restrict 7][MMG_FE_LANES]
 
-#define FE_BLOCKS_BODY(T, CHECK, INTEGRATE, CHECKED, RUN)                               \
+/* PREP gives the samples the fast loop may read: x itself, or NULL when
+ * the block holds subnormal doubles; then FLUSHED tries the fast loop on a
+ * copy with them set to +0 (the per-sample rule), else the block takes
+ * the per-sample path. */
+#define FE_BLOCKS_BODY(T, PREP, FLUSHED, CHECK, INTEGRATE, CHECKED, FINISH, RUN)        \
     const int n = fe->n;                                                                \
     const int fast = n >= MMG_FE_LANES && ((uintptr_t)fe->pc & 15u) == 0 &&             \
                      ((uintptr_t)fe->ps & 15u) == 0;                                    \
@@ -380,10 +430,16 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
     memcpy(wl, fe->w, sizeof(wl));                                                      \
     for (b = 0; b < nb; b++, x += n) {                                                  \
         double a[7][MMG_FE_LANES];                                                      \
-        if (fast && fe->j == 0 && CHECK(x, n, n / MMG_FE_LANES) &&                      \
-            (INTEGRATE(x, n, fe->pc, fe->ps, a), CHECKED(a))) {                         \
-            y[b] = fe_finish(fe, (const double(*)[MMG_FE_LANES])a, &tainted[b],         \
-                             (const double(*)[3])wl, g4);                               \
+        const T *xs = fast && fe->j == 0 ? PREP(x, n) : NULL;                           \
+        int done = 0;                                                                   \
+        if (xs)                                                                         \
+            done = CHECK(xs, n, n / MMG_FE_LANES) &&                                    \
+                   (INTEGRATE(xs, n, fe->pc, fe->ps, a), CHECKED(a));                   \
+        else if (fast && fe->j == 0)                                                    \
+            done = FLUSHED(x, n, fe->pc, fe->ps, a) && CHECKED(a);                      \
+        if (done) {                                                                     \
+            y[b] = FINISH(fe, (const double(*)[MMG_FE_LANES])a, &tainted[b],            \
+                          (const double(*)[3])wl, g4);                                  \
         } else {                                                                        \
             bad += RUN(fe, x, (size_t)(n - fe->j));                                     \
             y[b] = mmg_frontend_block_end(fe, &tainted[b]);                             \
@@ -391,35 +447,95 @@ size_t mmg_frontend_run_f64(mmg_frontend *fe, const double *x, size_t k) { FE_RU
     }                                                                                   \
     return bad
 
-#if defined(__GNUC__) || defined(__clang__)
-#define FE_NOINLINE __attribute__((noinline))
-#else
-#define FE_NOINLINE
-#endif
-
 static int fe_check_f32(const float *x, int n, int full) { FE_CHECK_BODY(float); }
-static int fe_check_f64(const double *x, int n, int full)
-{
-    return !fe_subnormal_f64(x, n, full) && fe_check_range_f64(x, n, full);
-}
+#define fe_check_f64 fe_check_range_f64
+
+/* A block with subnormal doubles: on x86, where an operation on a
+ * subnormal costs ~100x, it is copied with them set to +0 (on the bits,
+ * vectorizable) into a buffer of FE_FLUSH_MAX, so that it still takes the
+ * fast loop (longer blocks go sample by sample). The buffer lives in a
+ * function of its own: the stack of the normal path does not grow. On
+ * other targets such blocks simply take the per-sample path. */
+#if defined(__x86_64__) || defined(__i386__)
+#define FE_FLUSH_MAX 256
+#else
+#define FE_FLUSH_MAX 0
+#endif
+#define FE_PREP_F32(x, n) (x)
+#define FE_PREP_F64(x, n) (fe_subnormal_f64(x, n, n / MMG_FE_LANES) ? NULL : x)
+
+/* out = x with the subnormals set to +0 */
+#define FE_FLUSH_COPY_BODY                                                              \
+    int i;                                                                              \
+    for (i = 0; i < n; i++) {                                                           \
+        uint64_t b_, a_, s_;                                                            \
+        memcpy(&b_, &x[i], sizeof(b_));                                                 \
+        a_ = b_ & 0x7fffffffffffffffu;                                                  \
+        s_ = ((a_ - 0x0010000000000000u) & ~(a_ - 1u)) >> 63; /* 1: subnormal */        \
+        b_ &= s_ - 1u;                                                                  \
+        memcpy(&out[i], &b_, sizeof(b_));                                               \
+    }
+
+/* The block through the fast loop on a flushed copy: 1 if done (then a[]
+ * holds its lane sums), 0 if it must take the per-sample path. */
+#define FE_FLUSHED_BODY(INTEGRATE, CHECK)                                               \
+    double xb[FE_FLUSH_MAX];                                                            \
+    if (n > FE_FLUSH_MAX)                                                               \
+        return 0;                                                                       \
+    {                                                                                   \
+        double *out = xb;                                                               \
+        FE_FLUSH_COPY_BODY                                                              \
+    }                                                                                   \
+    if (!CHECK(xb, n, n / MMG_FE_LANES))                                                \
+        return 0;                                                                       \
+    INTEGRATE(xb, n, pc, ps, a);                                                        \
+    return 1
 
 #define FE_BLOCKS_ARGS(T) mmg_frontend *fe, const T *x, size_t nb, mmg_cplx *y, int *tainted
 
-FE_NOINLINE static void fe_integrate_f32(FE_INTEGRATE_ARGS(float)) { FE_INTEGRATE_BODY(float, 0); }
-FE_NOINLINE static void fe_integrate_f64(FE_INTEGRATE_ARGS(double)) { FE_INTEGRATE_BODY(double, 0); }
+FE_NOINLINE static void fe_integrate_f32(FE_INTEGRATE_ARGS(float))
+{
+    FE_INTEGRATE_BODY(float, 0, LOCAL);
+}
+
+FE_NOINLINE static void fe_integrate_f64(FE_INTEGRATE_ARGS(double))
+{
+    FE_INTEGRATE_BODY(double, 0, LOCAL);
+}
+
+#define FE_FLUSHED_ARGS                                                                 \
+    const double *x, int n, const double *pc, const double *ps, double a[7][MMG_FE_LANES]
+#define FE_NO_FLUSHED(x, n, pc, ps, a) 0
+
+#if FE_FLUSH_MAX > 0
+FE_NOINLINE static int fe_flushed_f64(FE_FLUSHED_ARGS)
+{
+    FE_FLUSHED_BODY(fe_integrate_f64, fe_check_f64);
+}
+#else
+#define fe_flushed_f64 FE_NO_FLUSHED
+#endif
 
 static size_t fe_blocks_f32(FE_BLOCKS_ARGS(float))
 {
-    FE_BLOCKS_BODY(float, fe_check_f32, fe_integrate_f32, FE_CHECKED_NO, mmg_frontend_run_f32);
+    FE_BLOCKS_BODY(float, FE_PREP_F32, FE_NO_FLUSHED, fe_check_f32, fe_integrate_f32,
+                   FE_CHECKED_NO, fe_finish_impl, mmg_frontend_run_f32);
 }
 
 static size_t fe_blocks_f64(FE_BLOCKS_ARGS(double))
 {
-    FE_BLOCKS_BODY(double, fe_check_f64, fe_integrate_f64, FE_CHECKED_NO, mmg_frontend_run_f64);
+    FE_BLOCKS_BODY(double, FE_PREP_F64, fe_flushed_f64, fe_check_f64, fe_integrate_f64,
+                   FE_CHECKED_NO, fe_finish, mmg_frontend_run_f64);
 }
 
+/* ---- the same loops built for AVX2 ----------------------------------------
+ * (the base ones above are built for the target's baseline, SSE2 on
+ * x86-64). In the AVX2 build the range check runs inside the loop. */
 #if FE_AVX2
-#define FE_AVX2_FN __attribute__((target("avx2")))
+#undef FE_LANE_PRAGMA
+#undef FE_UNROLL_G
+#define FE_LANE_PRAGMA FE_UNROLL_LANES
+#define FE_UNROLL_G FE_UNROLL(2)
 
 #define FE_NO_CHECK(x, n, full) 1
 
@@ -427,26 +543,33 @@ FE_AVX2_FN static int fe_subnormal_f64_avx2(const double *x, int n, int full)
 {
     FE_SUBNORMAL_BODY;
 }
-#define FE_NO_SUBNORMAL_AVX2(x, n, full) (!fe_subnormal_f64_avx2(x, n, full))
+#define FE_PREP_F64_AVX2(x, n) (fe_subnormal_f64_avx2(x, n, n / MMG_FE_LANES) ? NULL : x)
 
 FE_AVX2_FN FE_NOINLINE static void fe_integrate_f32_avx2(FE_INTEGRATE_ARGS(float))
 {
-    FE_INTEGRATE_BODY(float, 1);
+    FE_INTEGRATE_BODY(float, 1, LOCAL);
 }
 
 FE_AVX2_FN FE_NOINLINE static void fe_integrate_f64_avx2(FE_INTEGRATE_ARGS(double))
 {
-    FE_INTEGRATE_BODY(double, 1);
+    FE_INTEGRATE_BODY(double, 1, PARAM);
+}
+
+FE_AVX2_FN FE_NOINLINE static int fe_flushed_f64_avx2(FE_FLUSHED_ARGS)
+{
+    FE_FLUSHED_BODY(fe_integrate_f64_avx2, FE_NO_CHECK);
 }
 
 FE_AVX2_FN static size_t fe_blocks_f32_avx2(FE_BLOCKS_ARGS(float))
 {
-    FE_BLOCKS_BODY(float, FE_NO_CHECK, fe_integrate_f32_avx2, FE_CHECKED, mmg_frontend_run_f32);
+    FE_BLOCKS_BODY(float, FE_PREP_F32, FE_NO_FLUSHED, FE_NO_CHECK, fe_integrate_f32_avx2,
+                   FE_CHECKED, fe_finish_impl, mmg_frontend_run_f32);
 }
 
 FE_AVX2_FN static size_t fe_blocks_f64_avx2(FE_BLOCKS_ARGS(double))
 {
-    FE_BLOCKS_BODY(double, FE_NO_SUBNORMAL_AVX2, fe_integrate_f64_avx2, FE_CHECKED, mmg_frontend_run_f64);
+    FE_BLOCKS_BODY(double, FE_PREP_F64_AVX2, fe_flushed_f64_avx2, FE_NO_CHECK,
+                   fe_integrate_f64_avx2, FE_CHECKED, fe_finish, mmg_frontend_run_f64);
 }
 #endif
 

@@ -183,9 +183,13 @@ static void tones_init(const mmg_sim *s, mmg_sim_lin *L, double a_g)
     mmg_cplx amp[MMG_SIM_NTONE];
     int kd[MMG_SIM_NTONE], kp[MMG_SIM_NTONE], k, n = 0;
     const mmg_u128 id = s->ph_d.inc, ip = s->ph_p.inc;
+    double big = 0.0;
+    for (k = 0; k <= 2 * L->ss.K; k++)
+        big = fmax(big, mmg_cabs(L->ss.C[k]));
     for (k = -L->ss.K; k <= L->ss.K; k++) {
         mmg_cplx c = L->ss.C[k + L->ss.K];
-        if (c.re == 0.0 && c.im == 0.0)
+        /* as in mmg__sim_poly_set: below 1e-18 of the largest, nothing changes */
+        if (!(mmg_cabs(c) > 1e-18 * big))
             continue;
         amp[n] = c;
         kd[n] = 1;
@@ -289,26 +293,25 @@ double mmg__sim_lin_drive_now(const mmg_sim *s)
     return e.re + (s->lin.tr_on ? s->lin.W.re : 0.0);
 }
 
-int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_params *np)
+int mmg__sim_lin_change(mmg_sim *t, const mmg_sim *s, const mmg_sim_model *nmd,
+                        const mmg_sim_params *np)
 {
-    mmg_sim_lin *L = &s->lin, nl;
+    mmg_sim_lin *L = &t->lin;
+    const mmg_sim_lin *O = &s->lin;
     const mmg_sim_model *omd = &s->md;
-    double xo, xdo, xn, xdn, vh;
+    double xo, xdo, xn, xdn, vh = O->xh[1];
     int rc, restarted = 0;
 
-    /* old particular solution and drive at the current sample */
-    particular(s, L, omd, &xo, &xdo);
-    vh = L->xh[1];
-
-    nl = *L;
-    rc = build(&nl, nmd, np, s->h, np->plant);
+    /* old particular solution at the current sample */
+    particular(s, O, omd, &xo, &xdo);
+    rc = build(L, nmd, np, t->h, np->plant);
     if (rc != MMG_OK)
         return rc;
     if (nmd->sa.wm != omd->sa.wm) {
         /* pump phase is ω_m t_n − φ_p with the new ω_m */
-        if (mmg_sim_phasor_init(&s->ph_p, nmd->dev.pump_freq_hz, s->fs, 0) != 0)
+        if (mmg_sim_phasor_init(&t->ph_p, nmd->dev.pump_freq_hz, t->fs, 0) != 0)
             return MMG_E_RANGE;
-        mmg_sim_phasor_anchor(&s->ph_p, s->n);
+        mmg_sim_phasor_anchor(&t->ph_p, t->n);
     }
     if (np->plant == MMG_SIM_PLANT_EQ4) {
         /* the drive state (γ, γ') is continuous */
@@ -316,36 +319,34 @@ int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_para
         mmg_cplx eo = mmg_cmul(E, mmg_cexpi(omd->dev.drive_phase_rad));
         mmg_cplx en = mmg_cmul(E, mmg_cexpi(nmd->dev.drive_phase_rad));
         double g = eo.re, gd = -omd->wd * eo.im;
-        if (L->tr_on) {
-            g += L->W.re;
-            gd += mmg_cmul(L->s, L->W).re;
+        if (O->tr_on) {
+            g += O->W.re;
+            gd += mmg_cmul(O->s, O->W).re;
         }
         if (nmd->a_g != omd->a_g || nmd->dev.drive_phase_rad != omd->dev.drive_phase_rad ||
-            !L->tr_on) {
-            start_drive(s, &nl, nmd, g - en.re, gd + nmd->wd * en.im);
+            !O->tr_on) {
+            start_drive(t, L, nmd, g - en.re, gd + nmd->wd * en.im);
             restarted = 1;
         }
     }
     /* the tones restart only if something they depend on changed, so that
      * an update with the same parameters leaves the stream bit-identical */
-    if (restarted || nmd->sa.wm != omd->sa.wm ||
-        memcmp(&nl.ss, &L->ss, sizeof(nl.ss)) != 0 || memcmp(&nl.tab, &L->tab, sizeof(nl.tab)) != 0 ||
-        memcmp(&nl.tr, &L->tr, sizeof(nl.tr)) != 0 || nl.bfe.re != L->bfe.re ||
-        nl.bfe.im != L->bfe.im) {
-        tones_init(s, &nl, nmd->a_g);
-        tones_seed(s, &nl, nmd->a_g);
+    if (restarted || nmd->sa.wm != omd->sa.wm || memcmp(&L->ss, &O->ss, sizeof(L->ss)) != 0 ||
+        memcmp(&L->tab, &O->tab, sizeof(L->tab)) != 0 || memcmp(&L->tr, &O->tr, sizeof(L->tr)) != 0 ||
+        L->bfe.re != O->bfe.re || L->bfe.im != O->bfe.im) {
+        tones_init(t, L, nmd->a_g);
+        tones_seed(t, L, nmd->a_g);
     }
-    *L = nl;
-    particular(s, L, nmd, &xn, &xdn);
+    particular(t, L, nmd, &xn, &xdn);
     /* α_h and α_h' continue; the stored velocity is scaled by ω0 */
     if (nmd->sa.w0 != omd->sa.w0)
         vh *= omd->sa.w0 / nmd->sa.w0;
-    L->xh[0] += xo - xn;
+    L->xh[0] = O->xh[0] + (xo - xn);
     L->xh[1] = vh + (xdo - xdn) / nmd->sa.w0;
     if ((xo != xn || xdo != xdn || nmd->force_gain > 0.0) && !L->h_on) {
         /* the table tones are not advanced while h is off: start them here */
         L->h_on = 1;
-        tones_seed(s, L, nmd->a_g);
+        tones_seed(t, L, nmd->a_g);
     }
     set_h_threshold(L);
     return MMG_OK;
@@ -373,24 +374,32 @@ static void anchor(mmg_sim *s)
 #define MMG_SIM_FORCE_INLINE static inline
 #endif
 
-#define NV 5 /* vectors of the fast path: 9 steady-state tones + the feedthrough */
+#define NVMAX 5 /* vectors of the fast path: up to 9 steady-state tones + the feedthrough */
 
-/* one step of the tones of a vector: t = d − λx, d = σt, x = σx + d */
+/* one step of the tones of a vector: t = d − λx, d = σt, x = σx + d; with
+ * every σ = +1 (DO, the common case: all angles within ±π/2) the products
+ * by σ are left out, which changes no bit (multiplying by 1 is exact) */
 #define TONE_STEP(x, d, lam, sg)                                                        \
     do {                                                                                \
-        mmg_v2 t_ = mmg_v2_sub(d, mmg_v2_mul(lam, x));                                  \
-        d = mmg_v2_mul(sg, t_);                                                         \
-        x = mmg_v2_add(mmg_v2_mul(sg, x), d);                                           \
+        if (DO) {                                                                       \
+            d = mmg_v2_sub(d, mmg_v2_mul(lam, x));                                      \
+            x = mmg_v2_add(x, d);                                                       \
+        } else {                                                                        \
+            mmg_v2 t_ = mmg_v2_sub(d, mmg_v2_mul(lam, x));                              \
+            d = mmg_v2_mul(sg, t_);                                                     \
+            x = mmg_v2_add(mmg_v2_mul(sg, x), d);                                       \
+        }                                                                               \
     } while (0)
 
 /* Samples up to the next anchor. Per sample: the steady-state tones, the
  * drive-transient tones (eq. (4), while it lasts), the propagator entries
  * and the noise draws, then every recurrence one step. The fast path keeps
- * the tone states in pairs (v2.h) of fixed number (NV pairs; JJ <= 3
- * harmonics known at compile time) so that they stay in registers; unused
- * lanes hold zero tones. The summation order is fixed (a tree over the
+ * the tone states in pairs (v2.h) of fixed number (NV pairs, the last lane
+ * the feedthrough if FB; JJ <= 3 harmonics; all known at compile time) so
+ * that they stay in registers; unused lanes hold zero tones. The summation order is fixed (a tree over the
  * pairs), so the result is the same with or without vector instructions. */
-MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, const int JJ)
+MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, const int JJ,
+                                   const int DO, const int NV, const int FB)
 {
     mmg_sim_lin *L = &s->lin;
     const mmg_sim_bank *ssb = &L->ssb, *fbb = &L->fbb;
@@ -402,45 +411,85 @@ MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, c
     const double sig = s->p.noise_sigma, g = s->md.force_gain, dc = s->p.dc_offset;
     const int noise = g > 0.0;
     double x0 = L->xh[0], x1 = L->xh[1], alpha = s->last_alpha;
-    double lane[4][2 * NV];
-    mmg_v2 vx[NV], vd[NV], vl[NV], vs[NV];
+    double lane[4][2 * NVMAX];
+    mmg_v2 vx[NVMAX], vd[NVMAX], vl[NVMAX], vs[NVMAX];
+    const int nlane = 2 * NV, nssl = 2 * NV - FB; /* lanes, steady-state lanes */
     mmg_v2 tx[3][4], td[3][4], tl[3], ts[3];
     const mmg_v2 c01 = mmg_v2_set(tab->c0[0], tab->c0[1]), c23 = mmg_v2_set(tab->c0[2], tab->c0[3]);
     const mmg_v2 c45 = mmg_v2_set(tab->c0[4], tab->c0[5]), c6 = mmg_v2_set(tab->c0[6], 0.0);
     size_t i;
-    int k, j, q;
+    int k;
 
-    /* lanes 0..8: steady-state tones, lane 9: feedthrough; zero tones elsewhere */
-    for (k = 0; k < 2 * NV; k++) {
-        const mmg_sim_bank *b = k < 2 * NV - 1 ? ssb : fbb;
-        int m = k < 2 * NV - 1 ? k : 0;
-        int use = k < 2 * NV - 1 ? k < nss : fbb->n > 0;
+    /* lanes 0..nssl−1: steady-state tones, then the feedthrough; zero tones elsewhere */
+    for (k = 0; k < nlane; k++) {
+        const mmg_sim_bank *b = k < nssl ? ssb : fbb;
+        int m = k < nssl ? k : 0;
+        int use = k < nssl ? k < nss : fbb->n > 0;
         lane[0][k] = use ? b->x[m] : 0.0;
         lane[1][k] = use ? b->d[m] : 0.0;
         lane[2][k] = use ? b->lam[m] : 0.0;
         lane[3][k] = use ? b->fl[m] : 1.0;
     }
-    for (k = 0; k < NV; k++) {
-        vx[k] = mmg_v2_set(lane[0][2 * k], lane[0][2 * k + 1]);
-        vd[k] = mmg_v2_set(lane[1][2 * k], lane[1][2 * k + 1]);
-        vl[k] = mmg_v2_set(lane[2][2 * k], lane[2][2 * k + 1]);
-        vs[k] = mmg_v2_set(lane[3][2 * k], lane[3][2 * k + 1]);
-    }
-    for (j = 0; j < JJ; j++) {
-        const double *x = tt->x[j + 1], *d = tt->d[j + 1];
-        tl[j] = mmg_v2_set(tt->lam[j + 1], tt->lam[j + 1]);
-        ts[j] = mmg_v2_set(tt->fl[j + 1], tt->fl[j + 1]);
-        for (q = 0; q < 3; q++) {
-            tx[j][q] = mmg_v2_set(x[2 * q], x[2 * q + 1]);
-            td[j][q] = mmg_v2_set(d[2 * q], d[2 * q + 1]);
-        }
-        tx[j][3] = mmg_v2_set(x[6], 0.0);
-        td[j][3] = mmg_v2_set(d[6], 0.0);
-    }
+    /* The vector arrays are only ever indexed by constants (the macros
+     * below unroll every loop over them), so the compiler keeps them in
+     * registers. */
+#define LOAD_SS(k)                                                                      \
+    do {                                                                                \
+        vx[k] = mmg_v2_set(lane[0][2 * (k)], lane[0][2 * (k) + 1]);                     \
+        vd[k] = mmg_v2_set(lane[1][2 * (k)], lane[1][2 * (k) + 1]);                     \
+        vl[k] = mmg_v2_set(lane[2][2 * (k)], lane[2][2 * (k) + 1]);                     \
+        vs[k] = mmg_v2_set(lane[3][2 * (k)], lane[3][2 * (k) + 1]);                     \
+    } while (0)
+#define LOAD_T(j)                                                                       \
+    do {                                                                                \
+        if (JJ > (j)) {                                                                 \
+            const double *x_ = tt->x[(j) + 1], *d_ = tt->d[(j) + 1];                    \
+            tl[j] = mmg_v2_set(tt->lam[(j) + 1], tt->lam[(j) + 1]);                     \
+            ts[j] = mmg_v2_set(tt->fl[(j) + 1], tt->fl[(j) + 1]);                       \
+            tx[j][0] = mmg_v2_set(x_[0], x_[1]);                                        \
+            tx[j][1] = mmg_v2_set(x_[2], x_[3]);                                        \
+            tx[j][2] = mmg_v2_set(x_[4], x_[5]);                                        \
+            tx[j][3] = mmg_v2_set(x_[6], 0.0);                                          \
+            td[j][0] = mmg_v2_set(d_[0], d_[1]);                                        \
+            td[j][1] = mmg_v2_set(d_[2], d_[3]);                                        \
+            td[j][2] = mmg_v2_set(d_[4], d_[5]);                                        \
+            td[j][3] = mmg_v2_set(d_[6], 0.0);                                          \
+        }                                                                               \
+    } while (0)
+#define STEP_SS(k) TONE_STEP(vx[k], vd[k], vl[k], vs[k])
+#define STEP_T(j, q0, q1)                                                               \
+    do {                                                                                \
+        if (JJ > (j)) {                                                                 \
+            TONE_STEP(tx[j][q0], td[j][q0], tl[j], ts[j]);                              \
+            TONE_STEP(tx[j][q1], td[j][q1], tl[j], ts[j]);                              \
+        }                                                                               \
+    } while (0)
+#define ACC_T(f, q)                                                                     \
+    do {                                                                                \
+        if (JJ > 0)                                                                     \
+            f = mmg_v2_add(f, tx[0][q]);                                                \
+        if (JJ > 1)                                                                     \
+            f = mmg_v2_add(f, tx[1][q]);                                                \
+        if (JJ > 2)                                                                     \
+            f = mmg_v2_add(f, tx[2][q]);                                                \
+    } while (0)
+    LOAD_SS(0);
+    LOAD_SS(1);
+    LOAD_SS(2);
+    LOAD_SS(3);
+    if (NV == 5)
+        LOAD_SS(4);
+    else
+        vx[4] = vd[4] = vl[4] = vs[4] = mmg_v2_set(0.0, 0.0);
+    LOAD_T(0);
+    LOAD_T(1);
+    LOAD_T(2);
     for (i = 0; i < n; i++) {
         double a, y;
         mmg_v2 sum = mmg_v2_add(mmg_v2_add(vx[0], vx[1]), mmg_v2_add(vx[2], vx[3]));
-        a = (mmg_v2_lo(sum) + mmg_v2_hi(sum)) + mmg_v2_lo(vx[4]);
+        a = mmg_v2_lo(sum) + mmg_v2_hi(sum);
+        if (NV == 5)
+            a += mmg_v2_lo(vx[4]);
         if (tr_on) {
             for (k = 0; k < ntr; k++) {
                 a += L->trT[k].re;
@@ -452,7 +501,7 @@ MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, c
         if (h_on)
             a += x0;
         alpha = a;
-        y = a + mmg_v2_hi(vx[4]) + dc;
+        y = (FB ? a + mmg_v2_hi(vx[NV - 1]) : a) + dc;
         if (sig > 0.0)
             y += sig * mmg_sim_rng_normal(&s->rng_pick);
         out[i] = y;
@@ -460,63 +509,82 @@ MMG_SIM_FORCE_INLINE void run_fast(mmg_sim *s, double *restrict out, size_t n, c
             /* Φ(θ_n) (and L(θ_n)): mean plus the harmonic tones */
             mmg_v2 f01 = c01, f23 = c23;
             double n0, n1;
-            for (j = 0; j < JJ; j++) {
-                f01 = mmg_v2_add(f01, tx[j][0]);
-                f23 = mmg_v2_add(f23, tx[j][1]);
-            }
+            ACC_T(f01, 0);
+            ACC_T(f23, 1);
             n0 = mmg_v2_lo(f01) * x0 + mmg_v2_hi(f01) * x1;
             n1 = mmg_v2_lo(f23) * x0 + mmg_v2_hi(f23) * x1;
             if (noise) {
                 mmg_v2 f45 = c45, f6 = c6;
                 double z1 = mmg_sim_rng_normal(&s->rng_force);
                 double z2 = mmg_sim_rng_normal(&s->rng_force);
-                for (j = 0; j < JJ; j++) {
-                    f45 = mmg_v2_add(f45, tx[j][2]);
-                    f6 = mmg_v2_add(f6, tx[j][3]);
-                }
+                ACC_T(f45, 2);
+                ACC_T(f6, 3);
                 n0 += g * (mmg_v2_lo(f45) * z1);
                 n1 += g * (mmg_v2_hi(f45) * z1 + mmg_v2_lo(f6) * z2);
-                for (j = 0; j < JJ; j++) {
-                    TONE_STEP(tx[j][2], td[j][2], tl[j], ts[j]);
-                    TONE_STEP(tx[j][3], td[j][3], tl[j], ts[j]);
-                }
+                STEP_T(0, 2, 3);
+                STEP_T(1, 2, 3);
+                STEP_T(2, 2, 3);
             }
             x0 = n0;
             x1 = n1;
-            for (j = 0; j < JJ; j++) {
-                TONE_STEP(tx[j][0], td[j][0], tl[j], ts[j]);
-                TONE_STEP(tx[j][1], td[j][1], tl[j], ts[j]);
-            }
+            STEP_T(0, 0, 1);
+            STEP_T(1, 0, 1);
+            STEP_T(2, 0, 1);
         }
-        for (k = 0; k < NV; k++)
-            TONE_STEP(vx[k], vd[k], vl[k], vs[k]);
+        STEP_SS(0);
+        STEP_SS(1);
+        STEP_SS(2);
+        STEP_SS(3);
+        if (NV == 5)
+            STEP_SS(4);
     }
-    for (k = 0; k < NV; k++) {
-        lane[0][2 * k] = mmg_v2_lo(vx[k]);
-        lane[0][2 * k + 1] = mmg_v2_hi(vx[k]);
-        lane[1][2 * k] = mmg_v2_lo(vd[k]);
-        lane[1][2 * k + 1] = mmg_v2_hi(vd[k]);
-    }
+#define STORE_SS(k)                                                                     \
+    do {                                                                                \
+        lane[0][2 * (k)] = mmg_v2_lo(vx[k]);                                            \
+        lane[0][2 * (k) + 1] = mmg_v2_hi(vx[k]);                                        \
+        lane[1][2 * (k)] = mmg_v2_lo(vd[k]);                                            \
+        lane[1][2 * (k) + 1] = mmg_v2_hi(vd[k]);                                        \
+    } while (0)
+    STORE_SS(0);
+    STORE_SS(1);
+    STORE_SS(2);
+    STORE_SS(3);
+    if (NV == 5)
+        STORE_SS(4);
     for (k = 0; k < nss; k++) {
         L->ssb.x[k] = lane[0][k];
         L->ssb.d[k] = lane[1][k];
     }
-    if (fbb->n > 0) {
-        L->fbb.x[0] = lane[0][2 * NV - 1];
-        L->fbb.d[0] = lane[1][2 * NV - 1];
+    if (FB && fbb->n > 0) {
+        L->fbb.x[0] = lane[0][nlane - 1];
+        L->fbb.d[0] = lane[1][nlane - 1];
     }
-    if (h_on)
-        for (j = 0; j < JJ; j++) {
-            double *x = tt->x[j + 1], *d = tt->d[j + 1];
-            for (q = 0; q < 4; q++) {
-                x[2 * q] = mmg_v2_lo(tx[j][q]);
-                d[2 * q] = mmg_v2_lo(td[j][q]);
-                if (q < 3) {
-                    x[2 * q + 1] = mmg_v2_hi(tx[j][q]);
-                    d[2 * q + 1] = mmg_v2_hi(td[j][q]);
-                }
-            }
-        }
+#define STORE_T(j)                                                                      \
+    do {                                                                                \
+        if (JJ > (j)) {                                                                 \
+            double *x_ = tt->x[(j) + 1], *d_ = tt->d[(j) + 1];                          \
+            x_[0] = mmg_v2_lo(tx[j][0]), x_[1] = mmg_v2_hi(tx[j][0]);                   \
+            x_[2] = mmg_v2_lo(tx[j][1]), x_[3] = mmg_v2_hi(tx[j][1]);                   \
+            x_[4] = mmg_v2_lo(tx[j][2]), x_[5] = mmg_v2_hi(tx[j][2]);                   \
+            x_[6] = mmg_v2_lo(tx[j][3]);                                                \
+            d_[0] = mmg_v2_lo(td[j][0]), d_[1] = mmg_v2_hi(td[j][0]);                   \
+            d_[2] = mmg_v2_lo(td[j][1]), d_[3] = mmg_v2_hi(td[j][1]);                   \
+            d_[4] = mmg_v2_lo(td[j][2]), d_[5] = mmg_v2_hi(td[j][2]);                   \
+            d_[6] = mmg_v2_lo(td[j][3]);                                                \
+        }                                                                               \
+    } while (0)
+    if (h_on) {
+        STORE_T(0);
+        STORE_T(1);
+        STORE_T(2);
+    }
+#undef LOAD_SS
+#undef LOAD_T
+#undef STEP_SS
+#undef STEP_T
+#undef ACC_T
+#undef STORE_SS
+#undef STORE_T
     L->W = W;
     L->xh[0] = x0;
     L->xh[1] = x1;
@@ -603,16 +671,42 @@ static void run_generic(mmg_sim *s, double *restrict out, size_t n)
     }
 }
 
+/* all tones of the fast path in difference form (σ = +1)? */
+static int all_difference_form(const mmg_sim_lin *L)
+{
+    int k;
+    for (k = 0; k < L->ssb.n; k++)
+        if (L->ssb.fl[k] != 1.0)
+            return 0;
+    for (k = 0; k < L->fbb.n; k++)
+        if (L->fbb.fl[k] != 1.0)
+            return 0;
+    for (k = 1; k <= L->tt.J; k++)
+        if (L->tt.fl[k] != 1.0)
+            return 0;
+    return 1;
+}
+
 static void run_block(mmg_sim *s, double *out, size_t n)
 {
-    /* the default profile has 9 steady-state tones and J = 2 */
-    if (s->lin.ssb.n <= 2 * NV - 1) {
-        switch (s->lin.tab.J) {
-        case 0: run_fast(s, out, n, 0); return;
-        case 1: run_fast(s, out, n, 1); return;
-        case 2: run_fast(s, out, n, 2); return;
-        case 3: run_fast(s, out, n, 3); return;
-        default: break;
+    const mmg_sim_lin *L = &s->lin;
+    if (L->ssb.n <= 2 * NVMAX - 1 && L->tab.J <= 3) {
+        int d = all_difference_form(L);
+        /* the default profile: 8 steady-state tones, no feedthrough, J = 2,
+         * all in difference form */
+        if (d && L->tab.J == 2 && L->ssb.n <= 8 && L->fbb.n == 0) {
+            run_fast(s, out, n, 2, 1, 4, 0);
+            return;
+        }
+        switch (L->tab.J * 2 + d) {
+        case 0: run_fast(s, out, n, 0, 0, 5, 1); return;
+        case 1: run_fast(s, out, n, 0, 1, 5, 1); return;
+        case 2: run_fast(s, out, n, 1, 0, 5, 1); return;
+        case 3: run_fast(s, out, n, 1, 1, 5, 1); return;
+        case 4: run_fast(s, out, n, 2, 0, 5, 1); return;
+        case 5: run_fast(s, out, n, 2, 1, 5, 1); return;
+        case 6: run_fast(s, out, n, 3, 0, 5, 1); return;
+        default: run_fast(s, out, n, 3, 1, 5, 1); return;
         }
     }
     run_generic(s, out, n);

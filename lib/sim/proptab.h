@@ -16,16 +16,18 @@
  * of ω·h_s <= 0.5, truncation < 1e-22), takes the DFT, and keeps the
  * harmonics j <= J above 1e-15 of each family's scale (Φ: 1; L: its
  * largest entry), doubling N from 32 until the spectrum has fallen below
- * that level by j = N/4 (so the aliasing is below it too). Each entry is
+ * that level by j = N/4 (so the aliasing is below it too). N <= 128 allows
+ * J <= 32: enough down to f_s = 4Ω with pump depths of order 1 (J = 27 for
+ * f0 = 1.5Ω, Q = 10, m = 1.3); beyond, creation fails (MMG_E_NUMERIC). Each entry is
  * then within ~2e-15 of its exact value at every phase. */
 #ifndef MMG_SIM_PROPTAB_H
 #define MMG_SIM_PROPTAB_H
 
 #include "common/cplx.h"
 
-#define MMG_SIM_TAB_J 48   /* harmonics at most */
+#define MMG_SIM_TAB_J 32   /* harmonics at most (N/4 with N <= 128) */
 #define MMG_SIM_TAB_E 7    /* entries */
-#define MMG_SIM_TAB_NMAX 256
+#define MMG_SIM_TAB_NMAX 128 /* 14 KB of stack for the builder */
 
 typedef struct mmg_sim_axis {
     double w0;      /* natural frequency, rad/s */

@@ -25,10 +25,16 @@ MMG_API int mmg_sim_create(const mmg_sim_params *p, mmg_sim **out)
         rc = mmg__sim_params_check(&full, &dev);
     if (rc != MMG_OK)
         return rc;
-    s = (mmg_sim *)malloc(sizeof(*s));
+    s = (mmg_sim *)calloc(1, sizeof(*s));
     if (!s)
         return MMG_E_NOMEM;
-    memset(s, 0, sizeof(*s));
+    /* the working copy of mmg_sim_set_orientation()/mmg_sim_update(), so
+     * that they never allocate and can fail without changing anything */
+    s->scratch = (mmg_sim *)calloc(1, sizeof(*s));
+    if (!s->scratch) {
+        free(s);
+        return MMG_E_NOMEM;
+    }
     s->p = full;
     s->fs = dev.sample_rate_hz;
     s->h = 1.0 / s->fs;
@@ -52,6 +58,7 @@ MMG_API int mmg_sim_create(const mmg_sim_params *p, mmg_sim **out)
         }
     }
     if (rc != MMG_OK) {
+        free(s->scratch);
         free(s);
         return rc;
     }
@@ -65,6 +72,7 @@ MMG_API void mmg_sim_destroy(mmg_sim *s)
     if (!valid(s))
         return;
     s->magic = 0;
+    free(s->scratch);
     free(s);
 }
 
@@ -96,22 +104,20 @@ MMG_API int mmg_sim_generate_f32(mmg_sim *s, float *out, size_t n)
 }
 
 /* Apply new parameters from the current sample on, atomically: the change
- * is made on a copy, which replaces the simulator only if it succeeded. */
+ * is made on the working copy, which replaces the simulator only if it
+ * succeeded. */
 static int apply(mmg_sim *s, const mmg_sim_params *np, const mmg_config *dev, int restart_ramp)
 {
     mmg_sim_model nmd;
-    mmg_sim *t;
+    mmg_sim *t = s->scratch;
     int rc = mmg__sim_model_build(np, dev, &nmd);
     if (rc != MMG_OK)
         return rc;
-    t = (mmg_sim *)malloc(sizeof(*t));
-    if (!t)
-        return MMG_E_NOMEM;
     memcpy(t, s, sizeof(*t));
     if (np->plant == MMG_SIM_PLANT_EQ3) {
         rc = mmg__sim_eq3_change(t, &nmd, np, restart_ramp);
     } else {
-        rc = mmg__sim_lin_change(t, &nmd, np);
+        rc = mmg__sim_lin_change(t, s, &nmd, np);
         if (rc == MMG_OK) {
             t->md = nmd;
             t->p = *np;
@@ -119,7 +125,6 @@ static int apply(mmg_sim *s, const mmg_sim_params *np, const mmg_config *dev, in
     }
     if (rc == MMG_OK)
         memcpy(s, t, sizeof(*s));
-    free(t);
     return rc;
 }
 

@@ -118,6 +118,7 @@ struct mmg_sim {
     double last_alpha, last_drive, last_beta;
     mmg_sim_lin lin;
     mmg_sim_eq3 e3;
+    struct mmg_sim *scratch; /* working copy for changes (allocated with the simulator) */
 };
 
 /* params.c */
@@ -137,7 +138,9 @@ void mmg__sim_poly_state(const mmg_sim_poly *pl, mmg_cplx Z, mmg_cplx s, mmg_cpl
 
 /* lin.c: eq. (7)/(4) */
 int mmg__sim_lin_setup(mmg_sim *s, int from_rest);
-int mmg__sim_lin_change(mmg_sim *s, const mmg_sim_model *nmd, const mmg_sim_params *np);
+/* Apply a new model to t, a copy of s (which is read for the old state). */
+int mmg__sim_lin_change(mmg_sim *t, const mmg_sim *s, const mmg_sim_model *nmd,
+                        const mmg_sim_params *np);
 void mmg__sim_lin_run(mmg_sim *s, double *out, size_t n);
 double mmg__sim_lin_alpha_now(const mmg_sim *s);
 double mmg__sim_lin_drive_now(const mmg_sim *s);

@@ -1,7 +1,7 @@
 /* Independent references for the simulator tests: Hill's steady state
  * evaluated with long-double phases, and classical RK4 integrations of the
  * plant equations as written in docs/simulator.md, with Richardson
- * extrapolation between 2M and 4M sub-steps per sample. None of it uses the
+ * extrapolation between M and 2M sub-steps per sample. None of it uses the
  * simulator's code (phasors, tables, Taylor series, complex Hill). */
 #ifndef TESTS_SIM_SIMREF_H
 #define TESTS_SIM_SIMREF_H

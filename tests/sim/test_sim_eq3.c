@@ -141,7 +141,7 @@ static void gyroscopic_energy(void **st)
     mmg_sim_destroy(s);
 }
 
-/* The Taylor engine against RK4 + Richardson (16 sub-steps, error ~1e-13)
+/* The Taylor engine against RK4 + Richardson (16/32 sub-steps, error ~1e-13)
  * of the equations exactly as documented, with everything on: unequal
  * inertias, large ramping base rates, both axes pumped, the β axis detuned,
  * quadrature and bias, from rest. Bound 1e-9 relative on a and on b. */

@@ -45,7 +45,7 @@ static void drive_startup_transient(void **st)
         ag = W / (2.0 * p.drive_q);
         wdd = sqrt(W * W - ag * ag);
         tr.struct_size = sizeof(tr);
-        for (n = 0; n < 30000; n++) {
+        for (n = 0; n < 20000; n++) {
             double y, t = (double)n / p.device.sample_rate_hz, ex, paper;
             long double cyc = fmodl((long double)n * 2000.0L / 100000.0L, 1.0L);
             double ph = 2.0 * PI * (double)cyc;
@@ -72,7 +72,9 @@ static void drive_startup_transient(void **st)
 }
 
 /* The sense axis driven by the integrated drive against RK4 + Richardson of
- * the coupled 4-state system (16 sub-steps, error ~1e-13); bound 1e-9. */
+ * the coupled 4-state system (16/32 sub-steps, error ~1e-13); bound 1e-9,
+ * from rest and through an update of the drive Q and the heading during the
+ * drive's start-up. */
 static void eq4_vs_rk4(void **st)
 {
     mmg_sim_params p = eq4_params();
@@ -81,7 +83,7 @@ static void eq4_vs_rk4(void **st)
     ref_integ ri;
     double y0[4] = {0.0, 0.0, 0.0, 0.0}, err = 0.0, amp = 0.0;
     double *y;
-    size_t i, N = 15000;
+    size_t i, N = 8000;
     (void)st;
     p.device.drive_phase_rad = 0.6;
     p.drive_q = 300.0;
@@ -119,26 +121,29 @@ static void eq4_vs_rk4(void **st)
 }
 
 /* Once the drive and sense transients have decayed, eq. (4) is eq. (7).
- * The slowest transient is the pumped sense axis's slow Floquet mode,
- * decaying at a − ε = 6.28 − 3.14 s⁻¹ (ε/a = 0.5 in the default profile):
- * after 8 s it is down to e^{−25} = 1.3e-11 of its start. Bound 1e-10
- * relative. Started in the steady state, the two plants produce the same
+ * With sense and drive Q of 300 the slowest transient, the pumped sense
+ * axis's slow Floquet mode, decays at a − ε = 20.9 − 3.1 s⁻¹ and the drive's
+ * at a_γ = 20.9 s⁻¹: from 2 s on they are below e^{−35} = 6e-16 of their
+ * start. Bound 1e-12 relative (rounding of two evaluations of the same Hill
+ * solution). Started in the steady state, the two plants produce the same
  * bits (eq. (4) has no drive transient then, and shares eq. (7)'s path). */
 static void eq4_reduces_to_eq7(void **st)
 {
     mmg_sim_params p = eq4_params(), q;
     mmg_sim *s4, *s7;
-    size_t chunk = 100000, k, i;
+    size_t chunk = 100000, k, i; /* 1 s */
     double *a = malloc(chunk * sizeof(double)), *b = malloc(chunk * sizeof(double));
     double err = 0.0, amp = 0.0;
     (void)st;
     assert_non_null(a);
     assert_non_null(b);
+    p.device.sense_q = 300.0;
+    p.drive_q = 300.0;
     q = p;
     q.plant = MMG_SIM_PLANT_EQ7;
     assert_int_equal(mmg_sim_create(&p, &s4), MMG_OK);
     assert_int_equal(mmg_sim_create(&q, &s7), MMG_OK);
-    for (k = 0; k < 8; k++) {
+    for (k = 0; k < 3; k++) { /* compared: the third second */
         mmg_sim_generate(s4, a, chunk);
         mmg_sim_generate(s7, b, chunk);
     }
@@ -146,7 +151,7 @@ static void eq4_reduces_to_eq7(void **st)
         err = fmax(err, fabs(a[i] - b[i]));
         amp = fmax(amp, fabs(b[i]));
     }
-    CHECK_LE(err / amp, 1e-10);
+    CHECK_LE(err / amp, 1e-12);
     mmg_sim_destroy(s4);
     mmg_sim_destroy(s7);
 

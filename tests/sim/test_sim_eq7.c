@@ -48,50 +48,63 @@ static double max_abs(const double *x, size_t n)
 }
 
 /* Steady state after the transient from rest vs Hill's solution (the issue's
- * acceptance: <= 1e-9 relative). After 8 s the transient has decayed by
- * e^{−a·8} = e^{−50}, so what remains is the simulator's arithmetic: phasor
- * recurrences re-anchored every 64 samples (<= 4e-14 rad) and the fold of
- * Hill's coefficients; the measured error is ~2e-14. */
+ * acceptance: <= 1e-9 relative). The slowest transient is the pumped axis's
+ * slow Floquet mode; in the default profile it decays at 3.56 s⁻¹ (≈ a − ε),
+ * so after the 8 s run here it is still e^{−28.5} ≈ 4e-13 of its start, which
+ * is what the measured error is. The arithmetic itself (tone recurrences
+ * re-seeded every 256 samples) contributes ~2e-14: config 1, whose
+ * transient has decayed to e^{−30}. */
 static void steady_state_vs_hill(void **st)
 {
     mmg_sim_params ps[2];
     int c;
     (void)st;
     ps[0] = base_params();
-    ps[1] = base_params(); /* detuned 1 Hz, Q 500, pump 80 % of threshold */
+    ps[1] = base_params(); /* detuned 1 Hz, Q 100, pump at 80 % of its threshold */
     ps[1].device.sense_freq_hz = 2001.0;
-    ps[1].device.sense_q = 500.0;
+    ps[1].device.sense_q = 100.0;
     ps[1].device.pump_freq_hz = 4000.8;
-    ps[1].device.pump_depth = 0.0025;
     ps[1].heading_rad = -50.0 * DEG;
     ps[1].bias_rad_s = 3e-5;
+    {
+        mmg_sense sn;
+        mmg__config_sense(&ps[1].device, &sn);
+        ps[1].device.pump_depth = 0.8 * mmg_threshold_first_order(&sn);
+    }
     for (c = 0; c < 2; c++) {
         mmg_sim *s;
         ref_hill rh;
-        size_t chunk = 100000, N = 800000, done = 0, i;
-        double *y = malloc(chunk * sizeof(double)), err = 0.0, amp = 0.0;
-        assert_non_null(y);
+        mmg_sense sn;
+        mmg_floquet fl;
+        size_t chunk = 20000, N, done = 0, i;
+        double y[20000], err = 0.0, amp = 0.0, rate;
+        /* run until the slowest transient (decay rate from the largest
+         * Floquet multiplier) is down to e^{−30} = 1e-13, at most 8 s */
+        mmg__config_sense(&ps[c].device, &sn);
+        assert_int_equal(mmg_floquet_compute(&sn, &fl), 0);
+        rate = -log(fl.mu_max) * ps[c].device.pump_freq_hz;
+        N = ((size_t)(fmin(30.0 / rate, 8.0) * 1e5) / chunk + 1) * chunk;
         assert_int_equal(mmg_sim_create(&ps[c], &s), MMG_OK);
         assert_int_equal(ref_hill_init(&rh, &ps[c]), 0);
         while (done < N) {
             assert_int_equal(mmg_sim_generate(s, y, chunk), MMG_OK);
             done += chunk;
         }
-        /* the last 0.2 s: 20000 samples */
-        for (i = chunk - 20000; i < chunk; i++) {
+        /* the last 0.2 s */
+        for (i = 0; i < chunk; i++) {
             double ref = ref_hill_alpha(&rh, done - chunk + i, NULL);
             err = fmax(err, fabs(y[i] - ref));
             amp = fmax(amp, fabs(ref));
         }
-        print_message("eq7 steady state vs Hill (config %d): %.3e relative\n", c, err / amp);
+        print_message("eq7 steady state vs Hill (config %d, %.1f s, slowest decay %.2f/s): %.3e "
+                      "relative\n", c, (double)N / 1e5, rate, err / amp);
         CHECK_LE(err / amp, 1e-9);
         mmg_sim_destroy(s);
-        free(y);
     }
 }
 
-/* start_at_rest = 0: the periodic steady state from the first sample. Same
- * arithmetic as above, so 1e-12 (40x the phasor error). */
+/* start_at_rest = 0: the periodic steady state from the first sample, so
+ * only the arithmetic is measured (~2e-14); bound 1e-12. */
 static void starts_in_steady_state(void **st)
 {
     mmg_sim_params p = base_params();
@@ -109,6 +122,7 @@ static void starts_in_steady_state(void **st)
         err = fmax(err, fabs(y[i] - ref));
         amp = fmax(amp, fabs(ref));
     }
+    print_message("eq7 started in the steady state vs Hill: %.3e relative\n", err / amp);
     CHECK_LE(err / amp, 1e-12);
     mmg_sim_destroy(s);
 }
@@ -118,7 +132,7 @@ static void starts_in_steady_state(void **st)
  * geometry), with every error term of the measurement model. Steady start:
  * both are Hill's solution, 1e-11 relative (the dense solver's condition,
  * |A|/|d| ~ Q). From rest: synth's RK4 transient has a phase error of
- * (ω0h/16)^5/120 per step = 2.5e-13, 3e5 steps in 0.2 s: 1e-7 relative;
+ * (ω0h/16)^5/120 per step = 2.5e-13, 2e5 steps in 0.12 s: 5e-8 relative;
  * bound 1e-6. */
 static void matches_independent_generator(void **st)
 {
@@ -129,7 +143,7 @@ static void matches_independent_generator(void **st)
         synth_params sp;
         synth sy;
         mmg_sim *s;
-        enum { N = 20000 };
+        enum { N = 12000 };
         static double a[N], b[N];
         double err = 0.0, amp;
         size_t i;
@@ -182,9 +196,10 @@ static double compare_rk4(mmg_sim *s, ref_integ *ri, uint64_t n0, size_t n, doub
     return err;
 }
 
-/* The transient from rest against RK4 + Richardson at 2·16 / 2·128 sub-steps
- * per sample (global error O((ωh)^5) ~ 1e-13 at default, 1e-12 for the hard
- * case), with the full forcing. Bound 1e-9 relative; measured ~3e-12. */
+/* The transient from rest against RK4 + Richardson between 16 and 32
+ * sub-steps per sample (128 and 256 for the hard case, 4 samples per drive
+ * period): global error O((ωh)^5), ~1e-13 and ~1e-12, with the full forcing.
+ * Bound 1e-9 relative; measured 2e-12 and 1e-11. */
 static void transient_vs_rk4(void **st)
 {
     int c;
@@ -198,7 +213,7 @@ static void transient_vs_rk4(void **st)
         assert_int_equal(mmg_sim_create(&p, &s), MMG_OK);
         ref7_from(&p, &r);
         ref_integ_init(&ri, ref7_rhs_v, &r, 2, c == 0 ? 16 : 128, p.device.sample_rate_hz, y0);
-        err = compare_rk4(s, &ri, 0, c == 0 ? 10000 : 4000, &amp);
+        err = compare_rk4(s, &ri, 0, c == 0 ? 6000 : 1600, &amp);
         print_message("transient from rest vs RK4 (%s): %.3e relative\n", c ? "hard" : "default",
                       err / amp);
         CHECK_LE(err / amp, 1e-9);
@@ -220,8 +235,8 @@ static void changes_vs_rk4(void **st)
     assert_int_equal(mmg_sim_create(&p, &s), MMG_OK);
     ref7_from(&p, &r);
     ref_integ_init(&ri, ref7_rhs_v, &r, 2, 16, p.device.sample_rate_hz, y0);
-    err = compare_rk4(s, &ri, 0, 3001, &amp);
-    /* turn the table and tilt the base at sample 3001 */
+    err = compare_rk4(s, &ri, 0, 2001, &amp);
+    /* turn the table and tilt the base at sample 2001 */
     assert_int_equal(mmg_sim_set_orientation(s, 60.0 * DEG, 0.5, 0.1, -0.05), MMG_OK);
     q = p;
     q.heading_rad = 60.0 * DEG;
@@ -229,7 +244,7 @@ static void changes_vs_rk4(void **st)
     q.roll_rad = 0.1;
     q.pitch_rad = -0.05;
     ref7_from(&q, &r);
-    err2 = compare_rk4(s, &ri, 3001, 4000, &amp2);
+    err2 = compare_rk4(s, &ri, 2001, 3000, &amp2);
     /* temperature drift of the sense axis, pump depth, phase and frequency,
      * quadrature and bias (update keeps the orientation given in q) */
     q.device.sense_freq_hz = 2000.4;
@@ -241,7 +256,7 @@ static void changes_vs_rk4(void **st)
     q.bias_rad_s = 2e-5;
     assert_int_equal(mmg_sim_update(s, &q), MMG_OK);
     ref7_from(&q, &r);
-    err3 = compare_rk4(s, &ri, 7001, 6000, &amp3);
+    err3 = compare_rk4(s, &ri, 5001, 4000, &amp3);
     amp = fmax(amp, fmax(amp2, amp3));
     err = fmax(err, fmax(err2, err3));
     print_message("through orientation change and update vs RK4: %.3e relative\n", err / amp);

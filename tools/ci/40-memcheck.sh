@@ -2,9 +2,9 @@
 # The C test programs under valgrind memcheck: any memory error, and any
 # leak (definite, indirect or possible), fails the test (exit 99).
 # Uses the plain build of tools/ci/10 read-only (--no-rebuild: nothing in
-# ./build is rebuilt); results go to build/meson-logs/memcheck-valgrind.json (meson appends
-# the wrapper name to --logbase), which
-# tools/ci/count.py counts separately from testlog.json.
+# ./build is rebuilt). Results go to build/meson-logs/memcheck-valgrind.json
+# (meson appends the wrapper's name to --logbase), which tools/ci/count.py
+# counts separately from testlog.json.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 command -v valgrind >/dev/null || { echo "valgrind not installed: skipped"; exit 0; }

@@ -54,7 +54,7 @@ long mmg_allan_overlapping(const double *y, size_t n, double tau0, int per_decad
             double kind = floor((double)n / (double)m) - 1.0;
             out[np].rel_err = kind >= 1.0 ? 1.0 / sqrt(2.0 * kind) : 1.0;
         }
-        out[np].slope = NAN;
+        out[np].slope = (double)NAN;
         np++;
     }
     free(x);
@@ -83,7 +83,7 @@ double mmg_allan_slope(const mmg_allan_point *p, size_t np, double tau_lo, doubl
         n++;
     }
     if (n < 2)
-        return NAN;
+        return (double)NAN;
     return ((double)n * sxy - sx * sy) / ((double)n * sxx - sx * sx);
 }
 
@@ -117,7 +117,7 @@ static double wls(const double f[][3], const double *a, const double *w, size_t 
             if (fabs(m[r][i]) > fabs(m[piv][i]))
                 piv = r;
         if (!(fabs(m[piv][i]) > 0.0))
-            return INFINITY;
+            return (double)INFINITY;
         if (piv != i)
             for (j = 0; j < 7; j++) {
                 double t = m[i][j];
@@ -137,7 +137,7 @@ static double wls(const double f[][3], const double *a, const double *w, size_t 
         x[idx[i]] = m[i][k] / m[i][i];
         var[idx[i]] = m[i][k + 1 + i] / m[i][i];
         if (!(x[idx[i]] >= 0.0))
-            return INFINITY;
+            return (double)INFINITY;
     }
     for (q = 0; q < n; q++) {
         double e = (a[q] - x[0] * f[q][0] - x[1] * f[q][1] - x[2] * f[q][2]) / w[q];
@@ -153,7 +153,7 @@ void mmg_allan_terms_fit(const mmg_allan_point *p, size_t np, size_t n, double t
     const double flick = 2.0 * log(2.0) / 3.14159265358979323846;
     size_t k, use = 0, nf = 0;
     int it;
-    double minv = INFINITY;
+    double minv = (double)INFINITY;
     t->arw = t->flicker = t->rrw = t->bias_instability = t->tau_min_s = 0.0;
     t->points = t->bi_at_end = 0;
     /* only points with at least 4 independent averages: the tail of the
@@ -178,12 +178,14 @@ void mmg_allan_terms_fit(const mmg_allan_point *p, size_t np, size_t n, double t
         }
     }
     t->points = (int)nf;
-    if (!nf)
+    if (isfinite(minv))
+        t->bias_instability = minv / sqrt(flick);
+    if (nf < 3) /* three terms need three points at least; the caller says so */
         return;
     /* weights from the data first, then from the fitted model: the data's
      * own scatter would favour the points that happen to fall low */
     for (it = 0; it < 4; it++) {
-        double best = INFINITY, xb[3] = {0, 0, 0}, vb[3] = {0, 0, 0};
+        double best = (double)INFINITY, xb[3] = {0, 0, 0}, vb[3] = {0, 0, 0};
         unsigned mask, bmask = 0;
         /* non-negative least squares by enumerating the subsets of terms */
         for (mask = 1; mask < 8; mask++) {
@@ -226,6 +228,4 @@ void mmg_allan_terms_fit(const mmg_allan_point *p, size_t np, size_t n, double t
     t->arw = sqrt(x[0]);
     t->flicker = sqrt(x[1] / flick);
     t->rrw = sqrt(x[2]);
-    if (isfinite(minv))
-        t->bias_instability = minv / sqrt(flick);
 }

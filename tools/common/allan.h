@@ -35,7 +35,7 @@ typedef struct mmg_allan_terms {
     double arw;            /* angle random walk N, units·√s (white rate noise, slope −1/2) */
     double flicker;        /* flicker floor B of the fit, units (0 if none) */
     double rrw;            /* rate random walk K, units/√s (slope +1/2; 0 if none) */
-    int points;            /* points in the fit */
+    int points;            /* points in the fit; fewer than 3: no fit (N, B, K left 0) */
     /* the classic reading: bias instability = min σ / 0.664 (√(2 ln 2/π)) */
     double bias_instability;
     double tau_min_s;      /* where the minimum is */

@@ -10,7 +10,7 @@
 
 const char *cli_prog = "mmg";
 
-static void vline(const char *prefix, const char *fmt, va_list ap)
+CLI_PRINTF(2, 0) static void vline(const char *prefix, const char *fmt, va_list ap)
 {
     char msg[1024];
     char *p;
@@ -168,7 +168,7 @@ static const cfg_flag cfg_flags[] = {
     {"--pump-phase", "DEG", "pump phase", K_DEG, offsetof(mmg_config, pump_phase_rad)},
     {"--scale-factor", "S", "output units per rad/s (unpumped)", K_DBL, offsetof(mmg_config, scale_factor)},
     {"--latitude", "DEG", "geodetic latitude", K_DEG, offsetof(mmg_config, latitude_rad)},
-    {"--method", "NAME", "model (bias-rejecting, default) or center (the paper's)", K_METHOD,
+    {"--method", "NAME", "model (bias-rejecting) or center (the paper's)", K_METHOD,
      offsetof(mmg_config, method)},
     {"--target-sigma", "DEG", "sigma at which the state becomes CONVERGED", K_DEG,
      offsetof(mmg_config, target_sigma_rad)},

@@ -107,19 +107,21 @@ int mmg_replay_check_size(mmg_replay *r, char *err, size_t cap)
     }
     if (r->encoding == MMG_REC_F32LE) {
         unsigned long long have = (unsigned long long)size / 4u;
+        const char *says = r->have_sidecar ? "the sidecar says" : "--samples says";
         if (size % 4) {
             snprintf(err, cap, "%s: truncated: %lld bytes is not a whole number of float32 samples%s", r->data_path,
                      size, r->have_sidecar ? "" : " (is it CSV? use --format csv)");
             return EXIT_DATA;
         }
         if (r->have_expected && have < r->expected) {
-            snprintf(err, cap, "%s: truncated: %llu samples in the file, the sidecar says %llu", r->data_path, have,
+            snprintf(err, cap, "%s: truncated: %llu samples in the file, %s %llu", r->data_path, have, says,
                      r->expected);
             return EXIT_DATA;
         }
         if (r->have_expected && have > r->expected) {
-            snprintf(err, cap, "%s: the sidecar disagrees with the data: %llu samples in the file, the sidecar "
-                     "says %llu", r->data_path, have, r->expected);
+            snprintf(err, cap, "%s: %s the data: %llu samples in the file, %s %llu", r->data_path,
+                     r->have_sidecar ? "the sidecar disagrees with" : "--samples disagrees with", have, says,
+                     r->expected);
             return EXIT_DATA;
         }
         r->expected = have;

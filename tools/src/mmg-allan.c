@@ -393,8 +393,8 @@ int main(int argc, char **argv)
             for (;;) {
                 long got;
                 size_t off = 0, want = BLOCK;
-                if (G.rp.have_expected && G.rp.expected + 1 - fed < want)
-                    want = (size_t)(G.rp.expected + 1 - fed);
+                if (G.rp.have_expected && G.rp.expected - fed < (unsigned long long)want - 1u)
+                    want = (size_t)(G.rp.expected - fed) + 1u; /* + 1: an excess sample is detected */
                 got = G.rp.encoding == MMG_REC_F32LE ? mmg_rec_read_f32(&G.rd, G.fbuf, want)
                                                      : mmg_rec_read_f64(&G.rd, G.dbuf, want);
                 if (got < 0) {
@@ -604,6 +604,8 @@ int main(int argc, char **argv)
         if (!series)
             printf("  \"position_event\": %d,\n", chosen);
         printf("  \"arw\": ");
+        if (terms.points < 3) /* no fit: null, not a misleading 0 */
+            terms.arw = terms.rrw = terms.flicker = (double)NAN;
         mmg_json_write_number(stdout, terms.arw);
         printf(",\n  \"arw_deg_sqrt_h\": ");
         mmg_json_write_number(stdout, terms.arw * RAD2DEG * 60.0);
@@ -653,13 +655,19 @@ int main(int argc, char **argv)
                 printf("%12.6g %14.6e %14.6e %8.3f %10llu %8.3f\n", pts[k].tau_s, pts[k].adev,
                        pts[k].adev * RAD2DEG * 3600.0, pts[k].slope, pts[k].terms, pts[k].rel_err);
         }
-        printf("\nfit of sigma^2 = N^2/tau + 0.441 B^2 + K^2 tau/3 over %d points with tau >= %.4g s:\n",
-               terms.points, tau_lo);
-        printf("angle random walk   N = %.6e%s*sqrt(s)", terms.arw, u);
-        if (!series)
-            printf(" = %.6e deg/sqrt(h)", terms.arw * RAD2DEG * 60.0);
-        printf("\nrate random walk    K = %.6e%s/sqrt(s)%s\n", terms.rrw, u, terms.rrw > 0.0 ? "" : " (not visible)");
-        printf("flicker floor       B = %.6e%s%s\n", terms.flicker, u, terms.flicker > 0.0 ? "" : " (not visible)");
+        if (terms.points < 3) {
+            printf("\nnoise terms: only %d averaging time(s) with tau >= %.4g s and 4 independent averages: "
+                   "record longer (or lower --tau-min)\n", terms.points, tau_lo);
+        } else {
+            printf("\nfit of sigma^2 = N^2/tau + 0.441 B^2 + K^2 tau/3 over %d points with tau >= %.4g s:\n",
+                   terms.points, tau_lo);
+            printf("angle random walk   N = %.6e%s*sqrt(s)", terms.arw, u);
+            if (!series)
+                printf(" = %.6e deg/sqrt(h)", terms.arw * RAD2DEG * 60.0);
+            printf("\nrate random walk    K = %.6e%s/sqrt(s)%s\n", terms.rrw, u,
+                   terms.rrw > 0.0 ? "" : " (not visible)");
+            printf("flicker floor       B = %.6e%s%s\n", terms.flicker, u, terms.flicker > 0.0 ? "" : " (not visible)");
+        }
         printf("bias instability    %s%.6e%s", terms.bi_at_end ? "< " : "", terms.bias_instability, u);
         if (!series)
             printf(" = %.6e deg/h", terms.bias_instability * RAD2DEG * 3600.0);

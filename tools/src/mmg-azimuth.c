@@ -57,7 +57,8 @@ static void usage(FILE *f)
           "\n",
           f);
     cli_config_help(f);
-    fputs("Config flags given with a sidecar override its values (a note says which).\n"
+    fputs("\nConfig flags given with a sidecar override its values (a note says which).\n"
+          "A pipe: mmg-sim ... -o - --sidecar S.json | mmg-azimuth - --sidecar S.json\n"
           "\n"
           "Exit status: 0 ok; 1 library or I/O failure; 2 bad command line; 3 bad recording\n"
           "(truncated, non-finite samples without --allow-nan, sidecar missing, invalid or\n"
@@ -193,7 +194,7 @@ int main(int argc, char **argv)
     int no_sidecar = 0, json = 0, quiet = 0, allow_nan = 0, encoding = -1, npos = 0, have_att = 0;
     int tty, rc, i = 1, have_sidecar = 0;
     double pos[MAX_POS], dwell = 30.0, roll = 0.0, pitch = 0.0, progress_every = 10.0, check_k = -1.0;
-    double temperature = NAN, t_conv = -1.0, last_wall = 0.0, next_line = 0.0;
+    double temperature = (double)NAN, t_conv = -1.0, last_wall = 0.0, next_line = 0.0;
     long dump_every = 1;
     unsigned long long expected = 0, fed = 0, dumped = 0, nout = 0;
     int have_expected = 0;
@@ -477,8 +478,8 @@ int main(int argc, char **argv)
             long got;
             size_t off = 0, want = BLOCK;
             /* never read past the expected end: the excess is reported, not fed */
-            if (have_expected && expected + 1 - fed < want)
-                want = (size_t)(expected + 1 - fed);
+            if (have_expected && expected - fed < (unsigned long long)want - 1u)
+                want = (size_t)(expected - fed) + 1u; /* + 1: an excess sample is detected, not fed */
             got = encoding == MMG_REC_F32LE ? mmg_rec_read_f32(rdp, fbuf, want) : mmg_rec_read_f64(rdp, dbuf, want);
             if (got < 0) {
                 if (tty)
@@ -491,8 +492,8 @@ int main(int argc, char **argv)
             if (have_expected && fed + (unsigned long long)got > expected) {
                 if (tty)
                     fputc('\n', stderr);
-                cli_error("%s: the sidecar disagrees with the data: more than the %llu samples it says",
-                          mmg_replay_data_name(&G.rp), expected);
+                cli_error("%s: %s disagrees with the data: more than the %llu samples it says",
+                          mmg_replay_data_name(&G.rp), have_sidecar ? "the sidecar" : "--samples", expected);
                 return EXIT_DATA;
             }
             while (off < (size_t)got) {
@@ -577,8 +578,8 @@ int main(int argc, char **argv)
         progress(1, 1.0, (double)fed / cfg.sample_rate_hz, &az, 1);
 
     if (have_expected && fed < expected) {
-        cli_error("%s: truncated: %llu samples, the sidecar says %llu", mmg_replay_data_name(&G.rp),
-                  fed, expected);
+        cli_error("%s: truncated: %llu samples, %s %llu", mmg_replay_data_name(&G.rp), fed,
+                  have_sidecar ? "the sidecar says" : "--samples says", expected);
         return EXIT_DATA;
     }
     if (fed == 0) {
@@ -615,7 +616,7 @@ int main(int argc, char **argv)
     /* ---- result ---- */
     {
         const mmg_rec_truth *t = &sc->truth;
-        double err_rad = NAN, err_alt = NAN, err_used = NAN, nsig = NAN;
+        double err_rad = (double)NAN, err_alt = (double)NAN, err_used = (double)NAN, nsig = (double)NAN;
         int truth_ok = 1;
         char fl[256];
         cli_flags_str(az.flags, fl, sizeof(fl));
@@ -698,15 +699,17 @@ int main(int argc, char **argv)
                 printf(" (sigma <= %.3f deg not reached)\n", cfg.target_sigma_rad / CLI_DEG);
             printf("positions   %u direction(s)%s\n", az.positions,
                    (az.flags & MMG_FLAG_BIAS_ESTIMATED) ? ", mechanical bias estimated" : "");
-            printf("rate        %.6e rad/s +- %.2e (%.4f Earth rates)\n", az.rate_rad_s, az.rate_sigma_rad_s,
-                   az.rate_rad_s / CLI_WE);
-            printf("quadrature  %.6e rad/s +- %.2e (%.3f Earth rates)\n", az.quadrature_rad_s,
-                   az.quadrature_sigma_rad_s, az.quadrature_rad_s / CLI_WE);
-            if (az.flags & MMG_FLAG_BIAS_ESTIMATED)
-                printf("bias        %.6e rad/s +- %.2e\n", az.bias_rad_s, az.bias_sigma_rad_s);
-            if (cfg.method == MMG_METHOD_MODEL)
-                printf("feedthrough %.6f %+.6fi output units\n", az.feedthrough_re, az.feedthrough_im);
-            printf("U_x         center %.6g, swing %.6g output units\n", az.center, az.swing);
+            if (az.state != MMG_STATE_SETTLING) {
+                printf("rate        %.6e rad/s +- %.2e (%.4f Earth rates)\n", az.rate_rad_s, az.rate_sigma_rad_s,
+                       az.rate_rad_s / CLI_WE);
+                printf("quadrature  %.6e rad/s +- %.2e (%.3f Earth rates)\n", az.quadrature_rad_s,
+                       az.quadrature_sigma_rad_s, az.quadrature_rad_s / CLI_WE);
+                if (az.flags & MMG_FLAG_BIAS_ESTIMATED)
+                    printf("bias        %.6e rad/s +- %.2e\n", az.bias_rad_s, az.bias_sigma_rad_s);
+                if (cfg.method == MMG_METHOD_MODEL)
+                    printf("feedthrough %.6f %+.6fi output units\n", az.feedthrough_re, az.feedthrough_im);
+                printf("U_x         center %.6g, swing %.6g output units\n", az.center, az.swing);
+            }
             printf("samples     %llu used by the current position, %llu rejected\n", az.used, az.rejected);
             printf("flags       %s\n", fl);
             if (t->present && az.state != MMG_STATE_SETTLING)

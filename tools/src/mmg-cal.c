@@ -228,7 +228,10 @@ static int cmd_check_show(int argc, char **argv, int show)
     info.struct_size = sizeof(info);
     rc = mmg_cal_table_check(blob, len, &info);
     if (rc != MMG_OK) {
-        cli_error("%s: invalid calibration table: %s (%s)", path, mmg_strerror(rc), cli_err_name(rc));
+        const char *why = mmg_strerror(rc);
+        /* the library's sentence may already say "calibration table: ..." */
+        cli_error("%s: %s%s (%s)", path, strncmp(why, "calibration table", 17) ? "invalid calibration table: " : "",
+                  why, cli_err_name(rc));
         free(blob);
         return EXIT_DATA;
     }

@@ -176,6 +176,7 @@ int main(int argc, char **argv)
         printf("With feedthrough the paper's method is biased; the beat-term regression is not.\n");
     else
         printf("Try --feedthrough 0.02,0.01: the paper's method is then biased, the regression is not.\n");
+    printf("Your own runs: mmg-sim -o run && mmg-azimuth run.f32 (docs/tools.md).\n");
     free(buf);
     for (k = 0; k < 2; k++)
         mmg_destroy(h[k]);

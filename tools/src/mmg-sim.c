@@ -104,6 +104,25 @@ static int data_name(const char *data_path, const char *side_path, char *out, si
     return rc;
 }
 
+/* Allocations live here so that every exit path releases them (atexit):
+ * valgrind's leak check runs on the tools in CI. */
+static struct {
+    mmg_sim *sim;
+    mmg_rec_sidecar *sc;
+    float *buf;
+    FILE *fd;
+} G;
+
+static void cleanup(void)
+{
+    if (G.fd && G.fd != stdout)
+        fclose(G.fd);
+    mmg_sim_destroy(G.sim);
+    free(G.sc);
+    free(G.buf);
+    memset(&G, 0, sizeof(G));
+}
+
 int main(int argc, char **argv)
 {
     mmg_sim_params sp;
@@ -287,7 +306,9 @@ int main(int argc, char **argv)
     sp.beta_rad = pos[0] * CLI_DEG;
     sp.roll_rad = roll;
     sp.pitch_rad = pitch;
-    rc = mmg_sim_create(&sp, &sim);
+    atexit(cleanup);
+    rc = mmg_sim_create(&sp, &G.sim);
+    sim = G.sim;
     if (rc != MMG_OK) {
         char msg[256];
         if (mmg_config_check(&sp.device, msg, sizeof(msg)) != MMG_OK)
@@ -297,8 +318,8 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
 
-    sc = malloc(sizeof(*sc));
-    buf = malloc(chunk * sizeof(float));
+    sc = G.sc = malloc(sizeof(*sc));
+    buf = G.buf = malloc(chunk * sizeof(float));
     if (!sc || !buf) {
         cli_error("out of memory");
         return 1;
@@ -383,7 +404,7 @@ int main(int argc, char **argv)
         fs = NULL;
         fd = stdout;
     } else {
-        fd = fopen(data_path, "wb");
+        fd = G.fd = fopen(data_path, "wb");
         if (!fd) {
             cli_error("cannot create %s: %s", data_path, strerror(errno));
             return 1;
@@ -423,6 +444,7 @@ int main(int argc, char **argv)
         }
         done += n;
     }
+    G.fd = NULL;
     if (fflush(fd) || (!to_stdout && fclose(fd))) {
         cli_error("cannot write %s: %s", to_stdout ? "stdout" : data_path, strerror(errno));
         return 1;
@@ -441,8 +463,5 @@ int main(int argc, char **argv)
                 total, (double)total / sp.device.sample_rate_hz, sp.device.sample_rate_hz,
                 (unsigned long)sc->nevents, heading / CLI_DEG, to_stdout ? "stdout" : data_path,
                 " + ", side_path);
-    mmg_sim_destroy(sim);
-    free(buf);
-    free(sc);
     return 0;
 }

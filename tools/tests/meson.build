@@ -23,8 +23,11 @@ test('sidecar and JSON parser',
 
 py3 = find_program('/usr/bin/python3', 'python3', required : false)
 if py3.found()
-  tt = files('tools_test.py')
-  fig4 = files('../../docs/figures/figure4.py')
+  # the tests run `pyrun python3 script ...`: under --wrap=valgrind the tools
+  # are then checked by valgrind and the interpreter is not (see pyrun.c)
+  pyrun = executable('pyrun', 'pyrun.c')
+  tt = [py3.full_path(), files('tools_test.py')]
+  fig4 = [py3.full_path(), files('../../docs/figures/figure4.py')]
   # round trips: mmg-sim -> mmg-azimuth within 3 sigma of the truth
   short = {
     'round trip, 1 position (4 s)' : ['--heading', '30', '--duration', '4', '--noise', '0.005',
@@ -45,28 +48,31 @@ if py3.found()
                                                   '--bias', '0.5', '--seed', '3'],
   }
   foreach name, a : short
-    test(name, py3, args : [tt, '--tools', tools_dir, 'roundtrip', name] + a,
-      depends : tool_exes, suite : 'tools', timeout : 300)
+    test(name, pyrun, args : tt + ['--tools', tools_dir, 'roundtrip', name] + a,
+      depends : tool_exes + [pyrun], suite : 'tools', timeout : 300)
   endforeach
   foreach name, a : long
-    test(name, py3, args : [tt, '--tools', tools_dir, 'roundtrip', name] + a,
-      depends : tool_exes, suite : 'tools-long', timeout : 600)
+    test(name, pyrun, args : tt + ['--tools', tools_dir, 'roundtrip', name] + a,
+      depends : tool_exes + [pyrun], suite : 'tools-long', timeout : 600)
   endforeach
-  test('f32, CSV, stdin and pipe agree', py3, args : [tt, '--tools', tools_dir, 'formats'],
-    depends : tool_exes, suite : 'tools', timeout : 300)
-  test('mmg-azimuth malformed recordings', py3, args : [tt, '--tools', tools_dir, 'malformed'],
-    depends : tool_exes, suite : 'tools', protocol : 'tap', timeout : 900)
-  test('mmg-cal build/show/check and corrupt tables', py3, args : [tt, '--tools', tools_dir, 'cal'],
-    depends : tool_exes, suite : 'tools', protocol : 'tap', timeout : 900)
-  test('mmg-allan --series slopes', py3, args : [tt, '--tools', tools_dir, 'allan-series'],
-    depends : tool_exes, suite : 'tools', timeout : 300)
-  test('mmg-allan ARW of the rate channel vs theory', py3, args : [tt, '--tools', tools_dir, 'allan'],
-    depends : tool_exes, suite : 'tools-long', timeout : 600)
+  test('f32, CSV, stdin and pipe agree', pyrun, args : tt + ['--tools', tools_dir, 'formats'],
+    depends : tool_exes + [pyrun], suite : 'tools', timeout : 300)
+  test('mmg-azimuth malformed recordings', pyrun, args : tt + ['--tools', tools_dir, 'malformed'],
+    depends : tool_exes + [pyrun], suite : 'tools', protocol : 'tap', timeout : 900)
+  test('mmg-cal build/show/check and corrupt tables', pyrun, args : tt + ['--tools', tools_dir, 'cal'],
+    depends : tool_exes + [pyrun], suite : 'tools', protocol : 'tap', timeout : 900)
+  test('mmg-allan --series slopes', pyrun, args : tt + ['--tools', tools_dir, 'allan-series'],
+    depends : tool_exes + [pyrun], suite : 'tools', timeout : 300)
+  test('mmg-allan ARW of the rate channel vs theory', pyrun, args : tt + ['--tools', tools_dir, 'allan'],
+    depends : tool_exes + [pyrun], suite : 'tools-long', timeout : 600)
   # Figure 4: the properties need the standard library only; the rendering
   # needs matplotlib (exit 77 = skipped without it)
-  test('figure 4 properties', py3, args : [fig4, '--tools', tools_dir, '--check'],
-    depends : tool_exes, suite : 'tools', timeout : 600)
-  test('figure 4 render', py3,
-    args : [fig4, '--tools', tools_dir, '--out', meson.current_build_dir() / 'figure4-test.png'],
-    depends : tool_exes, suite : 'tools', timeout : 600)
+  # (8 s of data: three beat periods after the settling are plenty for a
+  # noise-free centre, and keep the valgrind run short)
+  test('figure 4 properties', pyrun, args : fig4 + ['--tools', tools_dir, '--check', '--seconds', '8'],
+    depends : tool_exes + [pyrun], suite : 'tools', timeout : 600)
+  # matplotlib under valgrind takes minutes: the rendering is 'tools-long'
+  test('figure 4 render', pyrun,
+    args : fig4 + ['--tools', tools_dir, '--out', meson.current_build_dir() / 'figure4-test.png'],
+    depends : tool_exes + [pyrun], suite : 'tools-long', timeout : 600)
 endif
