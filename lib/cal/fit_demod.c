@@ -37,15 +37,15 @@ static int segment_fit(const zout *z, size_t nz, double t0, double t1, double dw
         ph[2] = mmg_cconj(e);
         for (a = 0; a < 3; a++) {
             mmg_cplx rr = mmg_cmulc(z[i].z, ph[a]); /* conj(φ_a) z */
-            r[a][0] += rr.re;
-            r[a][1] += rr.im;
+            r[a][0] += (long double)rr.re;
+            r[a][1] += (long double)rr.im;
             for (b = 0; b < 3; b++) {
                 mmg_cplx g = mmg_cmulc(ph[b], ph[a]); /* conj(φ_a) φ_b */
-                G[a][b][0] += g.re;
-                G[a][b][1] += g.im;
+                G[a][b][0] += (long double)g.re;
+                G[a][b][1] += (long double)g.im;
             }
         }
-        zz += mmg_cabs2(z[i].z);
+        zz += (long double)mmg_cabs2(z[i].z);
         n += 1.0;
     }
     *used = (size_t)n;

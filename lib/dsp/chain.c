@@ -52,7 +52,9 @@ int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, 
     if (decimation > 0) {
         n = decimation;
     } else {
-        double target = fmax(2000.0, 40.0 * fc);
+        /* about 2 kHz, at least 40 cutoffs, at most 5000 (a narrower IIR
+         * would put its poles needlessly close to z = 1) */
+        double target = fmax(40.0 * fc, fmin(2000.0, 5000.0 * fc));
         double nn = floor(fs / target + 0.5);
         if (nn < 1.0)
             nn = 1.0;
@@ -61,6 +63,14 @@ int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, 
         n = (int)nn;
         while (n > 1 && fs / (double)n < 40.0 * fc)
             n--;
+    }
+    if (fs / (double)n > 1e4 * fc) {
+        mmg_msg_str(&m, "decimated rate ");
+        mmg_msg_dbl(&m, fs / (double)n);
+        mmg_msg_str(&m, " Hz is more than 1e4 x the filter cutoff ");
+        mmg_msg_dbl(&m, fc);
+        mmg_msg_str(&m, " Hz (beat frequency too low for this sample rate; raise decimation)");
+        return -1;
     }
     if (fs / (double)n < 10.0 * fc) {
         mmg_msg_str(&m, "decimated rate ");

@@ -5,6 +5,7 @@ sim_sources = files(
   'forcing.c',
   'hillc.c',
   'lin.c',
+  'lin_run.c',
   'params.c',
   'phasor.c',
   'proptab.c',

@@ -142,6 +142,8 @@ int mmg__sim_lin_setup(mmg_sim *s, int from_rest);
 int mmg__sim_lin_change(mmg_sim *t, const mmg_sim *s, const mmg_sim_model *nmd,
                         const mmg_sim_params *np);
 void mmg__sim_lin_run(mmg_sim *s, double *out, size_t n);
+void mmg__sim_lin_tones_seed(const mmg_sim *s, mmg_sim_lin *L, double a_g);
+mmg_cplx mmg__sim_lin_drive_w(const mmg_sim *s, const mmg_sim_lin *L, double a_g);
 double mmg__sim_lin_alpha_now(const mmg_sim *s);
 double mmg__sim_lin_drive_now(const mmg_sim *s);
 

@@ -80,8 +80,11 @@ int mmg_table_parse(const void *blob, size_t len, mmg_table_view *v)
     v->built_for.drive_freq_hz = mmg_table_get_f64(b + 40);
     v->built_for.drive_phase_rad = mmg_table_get_f64(b + 48);
     v->built_for.pump_freq_hz = mmg_table_get_f64(b + 56);
-    if (!isfinite(v->built_for.sample_rate_hz) || !isfinite(v->built_for.drive_freq_hz) ||
-        !isfinite(v->built_for.drive_phase_rad) || !isfinite(v->built_for.pump_freq_hz) ||
+    /* the ranges mmg_config_check applies to these fields */
+    if (!(v->built_for.sample_rate_hz > 0.0 && v->built_for.sample_rate_hz <= 1e9) ||
+        !(v->built_for.drive_freq_hz > 0.0 &&
+          4.0 * v->built_for.drive_freq_hz <= v->built_for.sample_rate_hz) ||
+        !(fabs(v->built_for.drive_phase_rad) <= 1e3) || !(v->built_for.pump_freq_hz > 0.0) ||
         !isfinite(mmg_table_get_f64(b + 64)))
         return MMG_E_CAL_FIELD;
     for (i = 0; i < np; i++) {

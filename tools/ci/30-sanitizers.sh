@@ -23,7 +23,7 @@ ninja -C build-asan
 # nothing.
 mapfile -t tests < <(meson introspect build-asan --tests | /usr/bin/python3 -c '
 import json, sys
-want = {"unit", "e2e", "abi", "sim", "robust", "fuzz", "threads"}
+want = {"unit", "e2e", "abi", "sim", "robust", "fuzz", "threads", "tools", "python", "bindings"}
 for t in json.load(sys.stdin):
     if want & set(s.split(":")[-1] for s in t["suite"]) and "install" not in t["name"]:
         print(t["name"])')

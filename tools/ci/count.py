@@ -7,8 +7,13 @@ import os
 import sys
 
 root = sys.argv[1]
+# only the stages' own build directories (a developer's other build*
+# directories must not be counted)
+STAGE_DIRS = ["build", "build-clang", "build-asan", "build-tsan", "build-fuzz", "build-abi",
+              "build-m7", "build-m4f", "build-hosttarget"]
+dirs = [os.path.join(root, d) for d in STAGE_DIRS]
 passed = failed = 0
-for log in glob.glob(os.path.join(root, "build*", "meson-logs", "*.json")):
+for log in [l for d in dirs for l in glob.glob(os.path.join(d, "meson-logs", "*.json"))]:
     seen = {}
     with open(log) as f:
         for line in f:
@@ -22,7 +27,7 @@ for log in glob.glob(os.path.join(root, "build*", "meson-logs", "*.json")):
             passed += 1
         else:
             failed += 1
-for res in glob.glob(os.path.join(root, "build*", "stage-results.txt")):
+for res in [os.path.join(d, "stage-results.txt") for d in dirs if os.path.exists(os.path.join(d, "stage-results.txt"))]:
     with open(res) as f:
         for line in f:
             parts = line.split()
