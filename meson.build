@@ -33,6 +33,7 @@ if meson.is_cross_build() or get_option('runtime_only')
   # bare-metal / runtime-only builds: the runtime library and its target tests
   subdir('tests/target')
 else
+  subdir('bench') # simulator speed and the GSL comparison (GSL optional)
   subdir('tools')
   if get_option('tests')
     subdir('tests')

@@ -15,6 +15,7 @@ runtime_sources = files(
   'model/geometry.c',
   'model/plant.c',
   'estim/herm.c',
+  'estim/chol.c',
   'estim/lsq.c',
   'estim/segment.c',
   'estim/positions.c',
@@ -34,6 +35,7 @@ mmg_link_args = []
 if cc.has_multi_link_arguments(vflag)
   mmg_link_args += vflag
 endif
+mmg_link_args += cc.get_supported_link_arguments(['-Wl,--gc-sections'])
 if host_machine.system() == 'none'
   # bare metal (cross/cortex-m*.ini): the toolchain's specs add crt0, which
   # needs main(), to every link; the .so is meaningless there but keeps
@@ -41,9 +43,13 @@ if host_machine.system() == 'none'
   mmg_link_args += '-nostartfiles'
 endif
 
+# one section per function, so the shared library's link can drop what no
+# exported function reaches (e.g. the averaged closed form, used only by
+# the tests and libmmg-cal)
+section_args = cc.get_supported_arguments(['-ffunction-sections', '-fdata-sections'])
 mmg_internal = static_library('mmg_internal', runtime_sources,
   include_directories : [inc, libinc],
-  c_args : mmg_c_args + ['-DMMG_STATIC'],
+  c_args : mmg_c_args + ['-DMMG_STATIC'] + section_args,
   dependencies : libm,
   pic : true,
   gnu_symbol_visibility : 'hidden')

@@ -23,6 +23,7 @@ MMG_API int mmg_cal_steady(const mmg_config *cfg, mmg_cal_response *out)
     mmg_sense p;
     mmg_floquet fl;
     size_t n;
+    fl.steps = 0;
     int rc, j;
 
     if (!cfg || !out)
@@ -35,13 +36,13 @@ MMG_API int mmg_cal_steady(const mmg_config *cfg, mmg_cal_response *out)
         return rc;
     memset(&r, 0, sizeof(r));
     r.struct_size = n;
-    rc = mmg__config_validate(&full, NULL, &pl, NULL, 0);
+    rc = mmg__config_validate_fl(&full, NULL, &pl, &fl, NULL, 0);
     mmg__config_sense(&full, &p);
     r.m_th = mmg_threshold_first_order(&p);
     if (rc == MMG_E_THRESHOLD) {
         /* reported, not accepted: the multiplier says how unstable */
         double nan = (double)NAN;
-        if (mmg_floquet_compute(&p, &fl) != 0)
+        if (fl.steps == 0 && mmg_floquet_compute(&p, &fl) != 0)
             return MMG_E_NUMERIC;
         r.floquet_max = fl.mu_max;
         for (j = 0; j < 2; j++) {
@@ -56,8 +57,6 @@ MMG_API int mmg_cal_steady(const mmg_config *cfg, mmg_cal_response *out)
     }
     if (rc != MMG_OK)
         return rc;
-    if (mmg_floquet_compute(&p, &fl) != 0)
-        return MMG_E_NUMERIC;
     {
         mmg_cplx u[4];
         mmg_plant_unit_response(&pl, u);

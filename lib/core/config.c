@@ -85,8 +85,8 @@ static int bad_num(mmg_msg *m, const char *field, double v, const char *why, dou
             return bad(&m, #field, c->field, "must be finite");                         \
     } while (0)
 
-int mmg__config_validate(const mmg_config *c, mmg_chain *chain, mmg_plant *plant, char *msg,
-                         size_t cap)
+int mmg__config_validate_fl(const mmg_config *c, mmg_chain *chain, mmg_plant *plant,
+                            mmg_floquet *fl, char *msg, size_t cap)
 {
     mmg_msg m;
     mmg_sense p;
@@ -171,10 +171,12 @@ int mmg__config_validate(const mmg_config *c, mmg_chain *chain, mmg_plant *plant
                 mth, " (pumped sense axis unstable)");
         return MMG_E_THRESHOLD;
     }
-    if (mmg_chain_design(c->sample_rate_hz, c->drive_freq_hz, delta, c->filter_cutoff_hz,
-                         c->filter_order, c->decimation, &ch, msg, cap) != 0)
+    if ((chain ? mmg_chain_design(c->sample_rate_hz, c->drive_freq_hz, delta, c->filter_cutoff_hz,
+                                  c->filter_order, c->decimation, &ch, msg, cap)
+               : mmg_chain_check(c->sample_rate_hz, c->drive_freq_hz, delta, c->filter_cutoff_hz,
+                                 c->filter_order, c->decimation, msg, cap)) != 0)
         return MMG_E_CONFIG;
-    rc = mmg_plant_build(&p, c->drive_phase_rad, c->scale_factor, &pl);
+    rc = mmg_plant_build_fl(&p, c->drive_phase_rad, c->scale_factor, &pl, fl);
     if (rc == -2) {
         mmg_msg_init(&m, msg, cap);
         bad_num(&m, "pump_depth", c->pump_depth,

@@ -73,9 +73,13 @@ struct mmg {
  * Returns MMG_OK or MMG_E_NULL / MMG_E_STRUCT_SIZE. */
 int mmg__config_import(const mmg_config *user, mmg_config *full);
 
-/* Validate a full config; on success fill the chain design and plant. */
-int mmg__config_validate(const mmg_config *c, mmg_chain *chain, mmg_plant *plant, char *msg,
-                         size_t cap);
+/* Validate a full config; on success fill the chain design and plant.
+ * chain, plant and fl may be NULL; without a chain the costly noise factor
+ * is not computed. fl receives the Floquet analysis (also when unstable). */
+int mmg__config_validate_fl(const mmg_config *c, mmg_chain *chain, mmg_plant *plant,
+                            mmg_floquet *fl, char *msg, size_t cap);
+#define mmg__config_validate(c, chain, plant, msg, cap)                                   \
+    mmg__config_validate_fl((c), (chain), (plant), NULL, (msg), (cap))
 
 /* Sense parameters of a config in rad/s units. */
 void mmg__config_sense(const mmg_config *c, mmg_sense *p);

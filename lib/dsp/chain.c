@@ -35,8 +35,24 @@ static int iir_autocorr(const mmg_iir *d, double r[3])
     return -1;
 }
 
+static int design(double fs, double f_drive, double delta_hz, double cutoff, int order,
+                  int decimation, mmg_chain *out, int with_noise, char *msg, size_t cap);
+
 int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, int order,
                      int decimation, mmg_chain *out, char *msg, size_t cap)
+{
+    return design(fs, f_drive, delta_hz, cutoff, order, decimation, out, 1, msg, cap);
+}
+
+int mmg_chain_check(double fs, double f_drive, double delta_hz, double cutoff, int order,
+                    int decimation, char *msg, size_t cap)
+{
+    mmg_chain c;
+    return design(fs, f_drive, delta_hz, cutoff, order, decimation, &c, 0, msg, cap);
+}
+
+static int design(double fs, double f_drive, double delta_hz, double cutoff, int order,
+                  int decimation, mmg_chain *out, int with_noise, char *msg, size_t cap)
 {
     double fc, r[3], Rc[3], hsum, g0, sumsq;
     int n, l, i;
@@ -96,6 +112,9 @@ int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, 
         return -1;
     }
     out->iir_rate = mmg_iir_slowest_rate(&out->iir, out->fdec);
+    out->t_filter = (double)(3 * n - 1) / fs + log(1e7) / out->iir_rate;
+    if (!with_noise)
+        return 0;
     if (iir_autocorr(&out->iir, r) != 0) {
         mmg_msg_str(&m, "filter impulse response does not decay (filter_cutoff_hz ");
         mmg_msg_dbl(&m, fc);
@@ -113,6 +132,5 @@ int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, 
     sumsq = Rc[0] * r[0] + 2.0 * (Rc[1] * r[1] + Rc[2] * r[2]);
     g0 = mmg_iir_response(&out->iir, 0.0, out->fdec).re;
     out->noise_kappa = g0 * g0 / ((double)n * sumsq);
-    out->t_filter = (double)(3 * n - 1) / fs + log(1e7) / out->iir_rate;
     return 0;
 }

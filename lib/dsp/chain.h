@@ -26,6 +26,11 @@ typedef struct mmg_chain {
 int mmg_chain_design(double fs, double f_drive, double delta_hz, double cutoff, int order,
                      int decimation, mmg_chain *out, char *msg, size_t cap);
 
+/* The same checks without computing noise_kappa (the impulse-response
+ * sums: the costly part), for callers that only validate. */
+int mmg_chain_check(double fs, double f_drive, double delta_hz, double cutoff, int order,
+                    int decimation, char *msg, size_t cap);
+
 /* Exact complex gain of the chain at baseband frequency f, Hz. */
 mmg_cplx mmg_chain_response(const mmg_chain *c, double f);
 

@@ -21,14 +21,16 @@
  * so that after the G steps of a block, with r = G − m,
  *     A_l = Σ u,  B_l = Σ r·u,  C_l = Σ r(r+1)/2·u.
  * A lane with no sample in the last (partial) group takes a step with
- * u = +0. Since j = 4G + l − 4r, the block end folds the 4 lanes, in a
- * fixed order, into the moments exactly (integer coefficients):
- *     M0 = ΣA,  M1 = 4G·ΣA + Σl·A − 4ΣB,
- *     M2 = 16G²ΣA + 8G·Σl·A + Σl²·A − (32G+16)ΣB − 8Σl·B + 32ΣC.
+ * u = +0. Since j = J_l − 4r with J_l = 4G + l, the block end folds the 4
+ * lanes into the moments exactly (integer coefficients; lane sums taken
+ * in the fixed order (l0 + l2) + (l1 + l3)):
+ *     M0 = Σ A_l,  M1 = Σ (J_l·A_l − 4·B_l),
+ *     M2 = Σ ((J_l²·A_l − (8J_l + 16)·B_l) + 32·C_l).
  * Every lane sees the same operations in the same order whether its
  * samples come through the per-sample loop (any chunking) or through the
  * full-block loop, which runs the 4 lanes side by side and which gcc and
- * clang vectorize from plain C: the results are bit-identical.
+ * clang vectorize from plain C: the results are bit-identical
+ * (tests/unit/test_frontend_fast.c).
  *
  * Input rules: non-finite samples and |x| > 1e30 are skipped (counted,
  * and the block is marked as missing). Subnormal doubles (|x| < 2^-1022,

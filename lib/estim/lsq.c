@@ -1,5 +1,7 @@
 #include "estim/lsq.h"
 
+#include "estim/chol.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -189,42 +191,6 @@ void mmg_lsq_new_gains(mmg_lsq *s, const mmg_lsq_gains *old)
     piece_clear(s);
 }
 
-/* Cholesky of an equilibrated SPD matrix; -1 if a pivot < tol. */
-static int chol(double *M, int p, double tol)
-{
-    int i, j, k;
-    for (i = 0; i < p; i++) {
-        for (j = 0; j <= i; j++) {
-            double v = M[i * p + j];
-            for (k = 0; k < j; k++)
-                v -= M[i * p + k] * M[j * p + k];
-            if (i == j) {
-                if (!(v > tol))
-                    return -1;
-                M[i * p + i] = sqrt(v);
-            } else {
-                M[i * p + j] = v / M[j * p + j];
-            }
-        }
-    }
-    return 0;
-}
-
-static void chol_solve(const double *L, int p, double *x)
-{
-    int i, k;
-    for (i = 0; i < p; i++) {
-        for (k = 0; k < i; k++)
-            x[i] -= L[i * p + k] * x[k];
-        x[i] /= L[i * p + i];
-    }
-    for (i = p - 1; i >= 0; i--) {
-        for (k = i + 1; k < p; k++)
-            x[i] -= L[k * p + i] * x[k];
-        x[i] /= L[i * p + i];
-    }
-}
-
 int mmg_lsq_solve(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa, mmg_lsq_fit *out)
 {
     double A[MMG_LSQ_PMAX * (MMG_LSQ_PMAX + 1) / 2], b[MMG_LSQ_PMAX], zz;
@@ -260,11 +226,11 @@ int mmg_lsq_solve(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa, 
     for (i = 0; i < p; i++)
         for (k = 0; k < p; k++)
             M[i * p + k] = (i <= k ? A[PK(i, k)] : A[PK(k, i)]) * sc[i] * sc[k];
-    if (chol(M, p, 1e-12) != 0)
+    if (mmg_chol(M, p, 1e-12) != 0) /* equilibrated: relative pivot */
         return -1;
     for (i = 0; i < p; i++)
         x[i] = b[i] * sc[i];
-    chol_solve(M, p, x);
+    mmg_chol_solve(M, p, x);
     fitted = 0.0;
     for (i = 0; i < p; i++) {
         out->theta[i] = x[i] * sc[i];
@@ -279,7 +245,7 @@ int mmg_lsq_solve(const mmg_lsq *s, const mmg_lsq_gains *current, double kappa, 
         double col[MMG_LSQ_PMAX];
         for (i = 0; i < p; i++)
             col[i] = i == k ? 1.0 : 0.0;
-        chol_solve(M, p, col);
+        mmg_chol_solve(M, p, col);
         for (i = 0; i < p; i++)
             out->cov[i][k] = col[i] * sc[i] * sc[k] * 0.5 * out->sigma_y2 * kappa;
     }

@@ -1,5 +1,7 @@
 #include "estim/positions.h"
 
+#include "estim/chol.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -111,51 +113,6 @@ static void sigma_from_cov(double u, double v, double cuu, double cuv, double cv
     *sig = var > 0.0 ? sqrt(var) : 0.0;
 }
 
-/* Cholesky of a small SPD matrix in place, WITHOUT equilibration: the
- * columns c, s, 1 share one scale (|c|, |s| <= 1), and a direction the
- * positions do not excite must show as a small pivot relative to the
- * largest diagonal (per-column scaling would blow a 1e-16 column up to a
- * unit one). Returns -1 if a pivot is below tol·max diagonal. */
-static int chol_plain(double *M, int p, double tol)
-{
-    double big = 0.0;
-    int i, j, k;
-    for (i = 0; i < p; i++)
-        if (M[i * p + i] > big)
-            big = M[i * p + i];
-    if (!(big > 0.0))
-        return -1;
-    for (i = 0; i < p; i++)
-        for (j = 0; j <= i; j++) {
-            double v = M[i * p + j];
-            for (k = 0; k < j; k++)
-                v -= M[i * p + k] * M[j * p + k];
-            if (i == j) {
-                if (!(v > tol * big))
-                    return -1;
-                M[i * p + i] = sqrt(v);
-            } else {
-                M[i * p + j] = v / M[j * p + j];
-            }
-        }
-    return 0;
-}
-
-static void chol_plain_solve(const double *L, int p, double *x)
-{
-    int i, k;
-    for (i = 0; i < p; i++) {
-        for (k = 0; k < i; k++)
-            x[i] -= L[i * p + k] * x[k];
-        x[i] /= L[i * p + i];
-    }
-    for (i = p - 1; i >= 0; i--) {
-        for (k = i + 1; k < p; k++)
-            x[i] -= L[k * p + i] * x[k];
-        x[i] /= L[i * p + i];
-    }
-}
-
 /* Weighted LS on columns {c, s[, 1]}; returns 0 and fills out, or -1 if
  * the positions leave a direction undetermined (relative pivot < 1e-6,
  * i.e. less than 1e-3 of the best-determined direction's leverage). */
@@ -174,16 +131,25 @@ static int linear_fit(const row *rows, int n, int with_bias, mmg_pos_fit *out)
             b[i] += rows[k].w * f[i] * rows[k].R;
         }
     }
-    if (chol_plain(M, p, 1e-6) != 0)
-        return -1;
+    /* No equilibration: the columns c, s, 1 share one scale (|c|, |s| <= 1),
+     * and a direction the positions do not excite must show as a small
+     * pivot relative to the largest diagonal (per-column scaling would blow
+     * a 1e-16 column up to a unit one). */
+    {
+        double big = 0.0;
+        for (i = 0; i < p; i++)
+            big = M[i * p + i] > big ? M[i * p + i] : big;
+        if (!(big > 0.0) || mmg_chol(M, p, 1e-6 * big) != 0)
+            return -1;
+    }
     for (i = 0; i < p; i++)
         x[i] = b[i];
-    chol_plain_solve(M, p, x);
+    mmg_chol_solve(M, p, x);
     for (k = 0; k < p; k++) {
         double col[3];
         for (i = 0; i < p; i++)
             col[i] = i == k ? 1.0 : 0.0;
-        chol_plain_solve(M, p, col);
+        mmg_chol_solve(M, p, col);
         for (i = 0; i < p; i++)
             cov[i][k] = col[i];
     }

@@ -2,40 +2,56 @@
 
 #include <math.h>
 
-static void rhs(const mmg_sense *p, double t, const double y[4], double dy[4])
+static void rhs(const mmg_sense *p, double sn, const double y[4], double dy[4])
 {
-    double k = p->w0 * p->w0 * (1.0 + p->m * sin(p->wm * t - p->phi_p));
+    double k = p->w0 * p->w0 * (1.0 + p->m * sn);
     dy[0] = y[1];
     dy[1] = -2.0 * p->a * y[1] - k * y[0];
     dy[2] = y[3];
     dy[3] = -2.0 * p->a * y[3] - k * y[2];
 }
 
+#define REANCHOR 64 /* half-steps between exact sin/cos of the pump phase */
+
 int mmg_floquet_compute_n(const mmg_sense *p, int steps, mmg_floquet *out)
 {
     double T, h, y[4] = {1.0, 0.0, 0.0, 1.0};
     double k1[4], k2[4], k3[4], k4[4], tmp[4];
-    double tr, det, disc, ref;
-    int i, s;
+    double tr, det, disc, ref, sn0, sn1, sn2;
+    mmg_cplx ph, rot;
+    int i, s, half = 0;
 
     if (!(p->wm > 0.0) || !(p->w0 > 0.0) || !(p->a >= 0.0) || steps < 4)
         return -1;
     T = 2.0 * 3.14159265358979323846 / p->wm;
     h = T / (double)steps;
+    /* sin(ω_m t − φp) at the RK4 stage times (every half step): a rotating
+     * phasor instead of 4 sin() calls per step, re-anchored exactly every
+     * REANCHOR half steps so its error stays at a few ulp */
+    rot = mmg_cexpi(0.5 * p->wm * h);
+    ph = mmg_cexpi(-p->phi_p);
+    sn0 = ph.im;
     for (s = 0; s < steps; s++) {
-        double t = (double)s * h;
-        rhs(p, t, y, k1);
+        mmg_cplx next;
+        half++;
+        next = half % REANCHOR ? mmg_cmul(ph, rot) : mmg_cexpi(0.5 * p->wm * h * (double)half - p->phi_p);
+        sn1 = next.im;
+        half++;
+        ph = half % REANCHOR ? mmg_cmul(next, rot) : mmg_cexpi(0.5 * p->wm * h * (double)half - p->phi_p);
+        sn2 = ph.im;
+        rhs(p, sn0, y, k1);
         for (i = 0; i < 4; i++)
             tmp[i] = y[i] + 0.5 * h * k1[i];
-        rhs(p, t + 0.5 * h, tmp, k2);
+        rhs(p, sn1, tmp, k2);
         for (i = 0; i < 4; i++)
             tmp[i] = y[i] + 0.5 * h * k2[i];
-        rhs(p, t + 0.5 * h, tmp, k3);
+        rhs(p, sn1, tmp, k3);
         for (i = 0; i < 4; i++)
             tmp[i] = y[i] + h * k3[i];
-        rhs(p, t + h, tmp, k4);
+        rhs(p, sn2, tmp, k4);
         for (i = 0; i < 4; i++)
             y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        sn0 = sn2;
     }
     out->M[0][0] = y[0];
     out->M[1][0] = y[1];

@@ -10,6 +10,12 @@ double mmg_plant_forcing(const mmg_sense *p, double scale)
 
 int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out)
 {
+    return mmg_plant_build_fl(p, phi_d, scale, out, NULL);
+}
+
+int mmg_plant_build_fl(const mmg_sense *p, double phi_d, double scale, mmg_plant *out,
+                       mmg_floquet *flo)
+{
     mmg_hill hill;
     mmg_floquet fl;
     mmg_cplx a0, am1, rot;
@@ -29,6 +35,8 @@ int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *o
 
     if (mmg_floquet_compute(p, &fl) != 0)
         return -1;
+    if (flo)
+        *flo = fl;
     out->floquet_max = fl.mu_max;
     if (!(fl.mu_max < 1.0))
         return -2;

@@ -22,7 +22,12 @@ typedef struct mmg_plant {
     double slow_rate;       /* slowest decay rate of those modes, 1/s */
 } mmg_plant;
 
-/* Returns 0; -1 if Hill's system is singular; -2 if unstable (|μ| >= 1). */
+/* Returns 0; -1 if Hill's system is singular; -2 if unstable (|μ| >= 1).
+ * fl (may be NULL) receives the Floquet analysis, also when unstable. */
+int mmg_plant_build_fl(const mmg_sense *p, double phi_d, double scale, mmg_plant *out,
+                       mmg_floquet *fl);
+
+/* mmg_plant_build_fl without the Floquet details. */
 int mmg_plant_build(const mmg_sense *p, double phi_d, double scale, mmg_plant *out);
 
 /* Forcing per rad/s of rate: scale·|ω0² − Ω² + 2iaΩ| (signed like scale). */

@@ -7,7 +7,7 @@
 #
 # 1. Every symbol libmmg.a references but does not define is on the allow
 #    list below; the reason for each class is given next to it.
-# 2. malloc/free are referenced by core/handle.c only, and there only from
+# 2. malloc/free are referenced by core/heap.c only, and there only from
 #    the functions mmg_create and mmg_destroy (found with objdump -dr).
 # 3. The firmware image (which creates its handle with mmg_create_in) has
 #    no allocator at all: it was linked with --wrap for every allocation
@@ -58,10 +58,10 @@ for s in $(echo "$external" | awk '{print $2}' | sort -u); do
     if echo "$s" | grep -Eq "$ALLOW"; then
         :
     elif [ "$s" = malloc ] || [ "$s" = free ]; then
-        if [ "$objs" = "core_handle.c.o " ]; then
+        if [ "$objs" = "core_heap.c.o " ]; then
             :
         else
-            bad "$s referenced outside core/handle.c: $objs"
+            bad "$s referenced outside core/heap.c: $objs"
             n_bad=$((n_bad + 1))
         fi
     elif echo "$s" | grep -Eq "$BANNED"; then
@@ -72,7 +72,7 @@ for s in $(echo "$external" | awk '{print $2}' | sort -u); do
         n_bad=$((n_bad + 1))
     fi
 done
-[ $n_bad -eq 0 ] && ok "archive: only libm, mem*, __aeabi_* (and malloc/free in core_handle.c.o) are external"
+[ $n_bad -eq 0 ] && ok "archive: only libm, mem*, __aeabi_* (and malloc/free in core_heap.c.o) are external"
 echo "$external" | awk '{print $2}' | grep -Eq "$BANNED" && bad "archive references stdio/abort/exit" \
     || ok "archive: no stdio, no abort/exit/assert"
 
