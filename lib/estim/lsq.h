@@ -107,9 +107,11 @@ static inline void mmg_lsq_tick(mmg_lsq *s)
     if (s->alive) {
         s->g[0] = mmg_cmul(s->g[0], s->gstep[0]);
         s->g[1] = mmg_cmul(s->g[1], s->gstep[1]);
-        /* below 1e-20 their sums no longer change: freeze them (and keep
-         * denormals out of the loop) */
-        if (mmg_cabs2(s->g[0]) + mmg_cabs2(s->g[1]) < 1e-40) {
+        /* Below |g| = 1e-8 the rest of the tail changes the Gram sums by
+         * ~1e-16 relative (Σ|g|² ≈ 1/(2λT) ≈ 300) and the data sums by
+         * ~1e-8 of the transient's own size: freeze them, which also ends
+         * their per-output cost ~5 s after a segment starts. */
+        if (mmg_cabs2(s->g[0]) + mmg_cabs2(s->g[1]) < 1e-16) {
             s->g[0] = s->g[1] = mmg_c(0.0, 0.0);
             s->alive = 0;
         }
