@@ -165,7 +165,7 @@ int main(void)
                 cf t = {ef.re * estep.re - ef.im * estep.im, ef.re * estep.im + ef.im * estep.re};
                 ef = t;
             }
-            s_e = mmg_cadd(s_e, mmg_cmul(mmg_csub(mmg_c(ef.re, -ef.im), ec), zd[b]));
+            s_e = mmg_cadd(s_e, mmg_cmul(mmg_csub(mmg_c((double)ef.re, -(double)ef.im), ec), zd[b]));
         }
         c1 = mmg_cscale(c1, 1.0 / (double)n);
         c0 = mmg_cscale(c0, 1.0 / (double)n);

@@ -52,7 +52,7 @@ void t_config(void)
     d.sample_rate_hz = 7000.0;
     expect(&d, MMG_E_CONFIG, "sample_rate_hz", "config: f_s < 4 x drive");
     d = c;
-    d.drive_freq_hz = NAN;
+    d.drive_freq_hz = (double)NAN;
     expect(&d, MMG_E_CONFIG, "drive_freq_hz", "config: NaN drive frequency");
     d = c;
     d.sense_q = 0.0;

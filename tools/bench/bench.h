@@ -1,5 +1,6 @@
 /* mmg-bench helpers: timing, the comparison chains, the accuracy check,
- * the simulator against GSL. Not part of any library. */
+ * the simulator against GSL (also bench/sim_vs_gsl's). Not part of any
+ * library. */
 #ifndef MMG_TOOLS_BENCH_H
 #define MMG_TOOLS_BENCH_H
 
@@ -44,16 +45,25 @@ int mb_liquid_available(void);
 double mb_liquid_run(const float *x, size_t k, double fs, double fd, double fc);
 
 /* ---- sim_gsl.c: simulator against GSL rk8pd (optional) ----------------
- * Fills the medians of `runs` timings for n samples of eq. (7) (default
- * profile) with the simulator and with rk8pd at abs = rel tolerance 1e-12,
- * and both errors against Hill's steady state (relative, last tenth).
- * Returns 0, or -1 when GSL is not built in. */
+ * The case: eq. (7), default profile, heading 30 deg, quadrature 10 w_E
+ * (Hill's steady state solved once). mb_simgsl_compare fills the medians
+ * and minima of `runs` interleaved timings for n samples (n >= 1000, runs
+ * <= 32) with the simulator and with rk8pd at abs = rel tolerance 1e-12,
+ * one driver_apply per sample, started from rest or on Hill's state, and
+ * both errors against Hill's steady state (relative, last tenth). Each
+ * returns 0, or -1 (NULL) on a failure or when GSL is not built in. */
 typedef struct mb_simgsl {
-    double sim_s, gsl_s;       /* medians, seconds for n samples */
-    double sim_err, gsl_err;   /* max |x − Hill| / max |Hill| over the last tenth */
-    long gsl_steps;
+    double sim_s, gsl_s;         /* medians, seconds for n samples */
+    double sim_min_s, gsl_min_s; /* the fastest runs */
+    double sim_err, gsl_err;     /* max |x − Hill| / max |Hill| over the last tenth */
+    long gsl_steps;              /* rk8pd steps over the n samples */
     size_t n;
 } mb_simgsl;
+typedef struct mb_simgsl_case mb_simgsl_case;
+mb_simgsl_case *mb_simgsl_case_new(void);
+void mb_simgsl_case_free(mb_simgsl_case *c);
+int mb_simgsl_compare(mb_simgsl_case *c, size_t n, int runs, int from_rest, mb_simgsl *out);
+/* mmg-bench's form: started on Hill's state */
 int mb_simgsl_run(size_t n, int runs, mb_simgsl *out);
 double mb_sim_rate(size_t n, int runs); /* simulator alone, samples/s (median) */
 

@@ -1,6 +1,7 @@
-/* Opening a recording for replay, shared by mmg-azimuth and mmg-allan:
- * where the sidecar and the data are, the sidecar parsed, the data's size
- * checked against it before any work. */
+/* Replaying a recording, shared by mmg-azimuth and mmg-allan: their common
+ * options (the recording, sidecar, format, config flags), where the sidecar
+ * and the data are, the sidecar parsed, the data's size checked against it
+ * before any work, and the loop that feeds the samples to the library. */
 #ifndef MMG_TOOLS_REPLAY_H
 #define MMG_TOOLS_REPLAY_H
 
@@ -14,6 +15,8 @@ typedef struct mmg_replay {
     int encoding;
     unsigned long long expected; /* samples the data must hold */
     int have_expected;
+    mmg_rec_reader rd;           /* the data, while rd_open (mmg_replay_open_data) */
+    int rd_open;
 } mmg_replay;
 
 /**
@@ -30,6 +33,10 @@ int mmg_replay_open(mmg_replay *r, const char *input, const char *sidecar, int n
  * sidecar. Returns 0 or EXIT_DATA with err.
  */
 int mmg_replay_check_size(mmg_replay *r, char *err, size_t cap);
+/** Open the data for reading (r->rd). Returns 0, or EXIT_DATA with err. */
+int mmg_replay_open_data(mmg_replay *r, char *err, size_t cap);
+void mmg_replay_close_data(mmg_replay *r);
+/** Close the data (if open) and release. */
 void mmg_replay_free(mmg_replay *r);
 /** "stdin" or the data path, for messages. */
 const char *mmg_replay_data_name(const mmg_replay *r);
@@ -40,11 +47,12 @@ const char *mmg_replay_data_name(const mmg_replay *r);
 #define MMG_REPLAY_MAX_FLAGS 32
 
 /**
- * --sidecar FILE, --no-sidecar, --format f32|csv, --json, --quiet (-q), --allow-nan and the
- * device-configuration flags (cli_config_help). The flags are checked when parsed and applied
- * over the sidecar's config once it is read (mmg_replay_opts_apply).
+ * RECORDING (the first positional argument), --sidecar FILE, --no-sidecar, --format f32|csv, --json,
+ * --quiet (-q), --allow-nan and the device-configuration flags (cli_config_help). The flags are
+ * checked when parsed and applied over the sidecar's config once it is read (mmg_replay_opts_apply).
  */
 typedef struct mmg_replay_opts {
+    const char *input;   /* RECORDING, or NULL */
     const char *sidecar; /* --sidecar, or NULL */
     int no_sidecar;
     int encoding;        /* --format: -1 or MMG_REC_* */
@@ -57,12 +65,12 @@ typedef struct mmg_replay_opts {
 
 void mmg_replay_opts_init(mmg_replay_opts *o);
 /**
- * One option from cli_next() (name != NULL), once the tool has matched its own options that take
- * no value. Returns 1 for a recording option (consumed, value included); 0 for another option, with
- * *value its value (taken as by cli_value()); -1 on an error, printed: exit with EXIT_USAGE.
+ * One argument from cli_next(). Returns 1 for the first positional argument or a recording option
+ * (consumed, its value included: cli_value()); 0 for anything else (a further positional argument,
+ * the tool's own options: nothing consumed); -1 on an error, printed: exit with EXIT_USAGE.
  */
 int mmg_replay_opts_parse(mmg_replay_opts *o, int argc, char **argv, int *i, const char *name,
-                          const char *inline_val, const char **value);
+                          const char *inline_val);
 /**
  * *cfg = the opened recording's config (the sidecar's, or the defaults) with the flags applied in
  * the order given. With a sidecar, `overridden` (may be NULL) gets the names of the flags that
@@ -82,7 +90,7 @@ typedef struct mmg_replay_nan {
 /**
  * The replay loop, one run of samples at a time:
  *
- *     mmg_replay_feed_init(&f, &rd, fbuf, dbuf, BLOCK, cfg.sample_rate_hz, "the sidecar");
+ *     mmg_replay_feed_init(&f, fbuf, dbuf, BLOCK, cfg.sample_rate_hz, "the sidecar");
  *     while ((rc = mmg_replay_next(&rp, &f)) > 0) {
  *         ... announce the position events f.ev .. f.ev + f.due - 1 (they are at sample f.fed) ...
  *         mmg_replay_feed_run(&rp, &f, h);
@@ -94,7 +102,6 @@ typedef struct mmg_replay_nan {
  * past the expected count (an excess sample is reported, not fed).
  */
 typedef struct mmg_replay_feed {
-    mmg_rec_reader *rd;
     float *fbuf;             /* f32 data: block samples */
     double *dbuf;            /* CSV data: block samples */
     size_t block;
@@ -109,10 +116,10 @@ typedef struct mmg_replay_feed {
     mmg_replay_nan nan;
 } mmg_replay_feed;
 
-void mmg_replay_feed_init(mmg_replay_feed *f, mmg_rec_reader *rd, float *fbuf, double *dbuf, size_t block,
-                          double sample_rate_hz, const char *expected_by);
-/** The next run (reading a block when needed): 1, 0 at the end of the data, or -1 (bad data, printed). */
-int mmg_replay_next(const mmg_replay *r, mmg_replay_feed *f);
+void mmg_replay_feed_init(mmg_replay_feed *f, float *fbuf, double *dbuf, size_t block, double sample_rate_hz,
+                          const char *expected_by);
+/** The next run (reading a block of r->rd when needed): 1, 0 at the end of the data, or -1 (bad data, printed). */
+int mmg_replay_next(mmg_replay *r, mmg_replay_feed *f);
 /** Feed the run to h, counting the rejected samples, and step past it and the due events. */
 void mmg_replay_feed_run(const mmg_replay *r, mmg_replay_feed *f, mmg *h);
 /** After the loop: -1 (printed) if fewer samples than expected were fed, else 0. */

@@ -74,8 +74,6 @@ static void usage(FILE *f)
 
 static struct {
     mmg_replay rp;
-    mmg_rec_reader rd;
-    int rd_open;
     mmg *h;
     float *fbuf;
     double *dbuf, *t, *zr, *zi, *rate;
@@ -85,8 +83,6 @@ static struct {
 
 static void cleanup(void)
 {
-    if (G.rd_open)
-        mmg_rec_reader_close(&G.rd);
     mmg_destroy(G.h);
     mmg_replay_free(&G.rp);
     free(G.fbuf);
@@ -187,14 +183,12 @@ static int read_series(const char *path, double **out, size_t *n)
 
 int main(int argc, char **argv)
 {
-    const char *input = NULL, *sidecar = NULL, *series = NULL, *dump = NULL, *name, *iv;
-    int no_sidecar = 0, encoding = -1, csv = 0, json = 0, quiet = 0, allow_nan = 0, i = 1, rc;
+    const char *input, *series = NULL, *dump = NULL, *name, *iv;
+    int csv = 0, i = 1, rc;
     long per_decade = 10, position = -1;
     double series_rate = 0.0, skip = -1.0, tau0 = 0.0, tau_lo = -1.0;
-    mmg_config flags_cfg, cfg;
-    static char flag_names[32][32];
-    const char *flag_val[32];
-    int nflags = 0;
+    mmg_config cfg;
+    mmg_replay_opts ro;
     char err[512];
     mmg_allan_point pts[MAXPTS];
     mmg_allan_terms terms;
@@ -202,69 +196,33 @@ int main(int argc, char **argv)
     size_t n = 0;
     double *y = NULL;
     double gdc[2] = {0.0, 0.0};
-    unsigned long long nonfinite = 0;
     int chosen = -1;
 
     cli_prog = "mmg-allan";
-    mmg_config_init(&flags_cfg);
+    mmg_replay_opts_init(&ro);
     while (cli_next(argc, argv, &i, &name, &iv)) {
         const char *v;
-        if (!name) {
-            if (input) {
-                cli_error("more than one recording given");
-                return EXIT_USAGE;
-            }
-            input = iv;
-            continue;
-        }
-        if (!strcmp(name, "--help") || !strcmp(name, "-h")) {
+        if (name && (!strcmp(name, "--help") || !strcmp(name, "-h"))) {
             usage(stdout);
             return 0;
         }
-        if (!strcmp(name, "--no-sidecar")) {
-            no_sidecar = 1;
-            continue;
-        }
-        if (!strcmp(name, "--csv")) {
+        if (name && !strcmp(name, "--csv")) {
             csv = 1;
             continue;
         }
-        if (!strcmp(name, "--json")) {
-            json = 1;
+        /* RECORDING, --sidecar, --no-sidecar, --format, --json, --quiet, --allow-nan, config flags */
+        if ((rc = mmg_replay_opts_parse(&ro, argc, argv, &i, name, iv)) < 0)
+            return EXIT_USAGE;
+        if (rc > 0)
             continue;
-        }
-        if (!strcmp(name, "--quiet") || !strcmp(name, "-q")) {
-            quiet = 1;
-            continue;
-        }
-        if (!strcmp(name, "--allow-nan")) {
-            allow_nan = 1;
-            continue;
+        if (!name) {
+            cli_error("more than one recording given");
+            return EXIT_USAGE;
         }
         v = cli_value(argc, argv, &i, name, iv);
         if (!v)
             return EXIT_USAGE;
-        if (cli_is_config_option(name)) {
-            if (cli_config_option(name, v, &flags_cfg) < 0)
-                return EXIT_USAGE;
-            if (nflags == 32) {
-                cli_error("too many config flags");
-                return EXIT_USAGE;
-            }
-            snprintf(flag_names[nflags], sizeof(flag_names[nflags]), "%s", name);
-            flag_val[nflags++] = v;
-        } else if (!strcmp(name, "--sidecar")) {
-            sidecar = v;
-        } else if (!strcmp(name, "--format")) {
-            if (!strcmp(v, "f32") || !strcmp(v, "f32le"))
-                encoding = MMG_REC_F32LE;
-            else if (!strcmp(v, "csv"))
-                encoding = MMG_REC_CSV;
-            else {
-                cli_error("--format: want f32 or csv, got '%s'", v);
-                return EXIT_USAGE;
-            }
-        } else if (!strcmp(name, "--position")) {
+        if (!strcmp(name, "--position")) {
             if (cli_int(name, v, 0, MMG_REC_MAX_EVENTS - 1, &position))
                 return EXIT_USAGE;
         } else if (!strcmp(name, "--skip")) {
@@ -300,6 +258,7 @@ int main(int argc, char **argv)
             return EXIT_USAGE;
         }
     }
+    input = ro.input;
     atexit(cleanup);
     if (series) {
         if (input) {
@@ -317,29 +276,29 @@ int main(int argc, char **argv)
     } else {
         mmg_cal_response resp;
         const size_t ocap = 4096;
-        size_t ev = 0, k;
-        unsigned long long fed = 0;
-        int cur_seg = -1;
-        double skip_until = 0.0, slow_tau = 0.0;
+        size_t k;
+        mmg_replay_feed feed;
+        int cur_seg = 0;           /* no event at 0: segment 0 is beta = 0 */
+        double skip_until = -1.0;  /* set once the library has settled */
+        double slow_tau = 0.0;
         if (!input) {
             cli_error("no recording given (see --help)");
             return EXIT_USAGE;
         }
-        rc = mmg_replay_open(&G.rp, input, sidecar, no_sidecar, encoding, quiet, err, sizeof(err));
+        rc = mmg_replay_open(&G.rp, input, ro.sidecar, ro.no_sidecar, ro.encoding, ro.quiet, err, sizeof(err));
         if (rc) {
             cli_error("%s", err);
             return rc;
         }
-        cfg = G.rp.sc->config;
-        for (k = 0; k < (size_t)nflags; k++)
-            cli_config_option(flag_names[k], flag_val[k], &cfg);
+        if (mmg_replay_opts_apply(&ro, &G.rp, &cfg, NULL, 0))
+            return EXIT_USAGE;
         if (G.rp.have_sidecar && cfg.sample_rate_hz != G.rp.sc->sample_rate_hz) {
             cli_error("--sample-rate contradicts the recording's sample_rate_hz");
             return EXIT_USAGE;
         }
         cfg.output_ring = 1 << 16;
         if (cli_check_config(&cfg))
-            return G.rp.have_sidecar && !nflags ? EXIT_DATA : EXIT_USAGE;
+            return G.rp.have_sidecar && !ro.nflags ? EXIT_DATA : EXIT_USAGE;
         rc = mmg_replay_check_size(&G.rp, err, sizeof(err));
         if (rc) {
             cli_error("%s", err);
@@ -375,11 +334,10 @@ int main(int argc, char **argv)
             cli_error("mmg_create: %s (%s)", mmg_strerror(rc), cli_err_name(rc));
             return 1;
         }
-        if (mmg_rec_reader_open(&G.rd, G.rp.data_path, G.rp.encoding, err, sizeof(err))) {
+        if (mmg_replay_open_data(&G.rp, err, sizeof(err))) {
             cli_error("%s", err);
             return EXIT_DATA;
         }
-        G.rd_open = 1;
         G.fbuf = malloc(BLOCK * sizeof(float));
         G.dbuf = malloc(BLOCK * sizeof(double));
         G.obuf = malloc(ocap * sizeof(mmg_output));
@@ -387,92 +345,48 @@ int main(int argc, char **argv)
             cli_error("out of memory");
             return 1;
         }
-        {
-            const size_t poll = cfg.sample_rate_hz / 100.0 >= 1.0 ? (size_t)(cfg.sample_rate_hz / 100.0) : 1;
-            const mmg_rec_sidecar *sc = G.rp.sc;
-            for (;;) {
-                long got;
-                size_t off = 0, want = BLOCK;
-                if (G.rp.have_expected && G.rp.expected - fed < (unsigned long long)want - 1u)
-                    want = (size_t)(G.rp.expected - fed) + 1u; /* + 1: an excess sample is detected */
-                got = G.rp.encoding == MMG_REC_F32LE ? mmg_rec_read_f32(&G.rd, G.fbuf, want)
-                                                     : mmg_rec_read_f64(&G.rd, G.dbuf, want);
-                if (got < 0) {
-                    cli_error("%s: %s", mmg_replay_data_name(&G.rp), G.rd.err);
+        mmg_replay_feed_init(&feed, G.fbuf, G.dbuf, BLOCK, cfg.sample_rate_hz, "the sidecar");
+        while ((rc = mmg_replay_next(&G.rp, &feed)) > 0) {
+            size_t j, nread, ev;
+            mmg_azimuth az;
+            int usable;
+            for (ev = feed.ev; ev < feed.ev + feed.due; ev++) {
+                const mmg_rec_event *e = &G.rp.sc->events[ev];
+                if (!(feed.fed == 0 && e->beta_rad == 0.0) && (rc = mmg_set_position(G.h, e->beta_rad))) {
+                    cli_error("position event %lu: %s", (unsigned long)ev, mmg_strerror(rc));
                     return EXIT_DATA;
                 }
-                if (got == 0)
-                    break;
-                if (G.rp.have_expected && fed + (unsigned long long)got > G.rp.expected) {
-                    cli_error("%s: the sidecar disagrees with the data: more than the %llu samples it says",
-                              mmg_replay_data_name(&G.rp), G.rp.expected);
+                if ((e->roll_rad != 0.0 || e->pitch_rad != 0.0 || ev > 0) &&
+                    (rc = mmg_set_attitude(G.h, e->roll_rad, e->pitch_rad))) {
+                    cli_error("position event %lu: %s", (unsigned long)ev, mmg_strerror(rc));
                     return EXIT_DATA;
                 }
-                while (off < (size_t)got) {
-                    size_t m = (size_t)got - off, j, nread;
-                    mmg_azimuth az;
-                    int usable;
-                    while (ev < sc->nevents && sc->events[ev].index == fed) {
-                        const mmg_rec_event *e = &sc->events[ev];
-                        if (!(fed == 0 && e->beta_rad == 0.0) && (rc = mmg_set_position(G.h, e->beta_rad))) {
-                            cli_error("position event %lu: %s", (unsigned long)ev, mmg_strerror(rc));
-                            return EXIT_DATA;
-                        }
-                        if ((e->roll_rad != 0.0 || e->pitch_rad != 0.0 || ev > 0) &&
-                            (rc = mmg_set_attitude(G.h, e->roll_rad, e->pitch_rad))) {
-                            cli_error("position event %lu: %s", (unsigned long)ev, mmg_strerror(rc));
-                            return EXIT_DATA;
-                        }
-                        cur_seg = (int)ev;
-                        skip_until = -1.0; /* set once the library has settled */
-                        ev++;
-                    }
-                    if (cur_seg < 0) {
-                        cur_seg = 0; /* no event at 0: segment 0 is beta = 0 */
-                        skip_until = -1.0;
-                    }
-                    if (ev < sc->nevents && sc->events[ev].index - fed < m)
-                        m = (size_t)(sc->events[ev].index - fed);
-                    if (poll - (size_t)(fed % poll) < m)
-                        m = poll - (size_t)(fed % poll);
-                    if (G.rp.encoding == MMG_REC_F32LE) {
-                        for (j = 0; j < m; j++)
-                            nonfinite += !(fabs((double)G.fbuf[off + j]) <= 1e30);
-                        mmg_feed_samples(G.h, G.fbuf + off, m);
-                    } else {
-                        for (j = 0; j < m; j++)
-                            nonfinite += !(fabs(G.dbuf[off + j]) <= 1e30);
-                        mmg_feed_samples_f64(G.h, G.dbuf + off, m);
-                    }
-                    off += m;
-                    fed += m;
-                    az.struct_size = sizeof(az);
-                    mmg_get_azimuth(G.h, &az);
-                    /* settled: the library uses this position's data now; the
-                     * plant's own transient is given `skip` more seconds */
-                    usable = az.state != MMG_STATE_SETTLING && !(az.flags & MMG_FLAG_POSITION_SETTLING);
-                    if (usable && skip_until < 0.0)
-                        skip_until = (double)fed / cfg.sample_rate_hz + skip;
-                    do {
-                        mmg_read_output(G.h, G.obuf, ocap, &nread);
-                        for (j = 0; j < nread; j++)
-                            if (usable && skip_until >= 0.0 && G.obuf[j].t_s >= skip_until &&
-                                keep(G.obuf[j].t_s, G.obuf[j].z_re, G.obuf[j].z_im, cur_seg)) {
-                                cli_error("out of memory");
-                                return 1;
-                            }
-                    } while (nread == ocap);
-                }
+                cur_seg = (int)ev;
+                skip_until = -1.0; /* set once the library has settled */
             }
+            mmg_replay_feed_run(&G.rp, &feed, G.h);
+            az.struct_size = sizeof(az);
+            mmg_get_azimuth(G.h, &az);
+            /* settled: the library uses this position's data now; the
+             * plant's own transient is given `skip` more seconds */
+            usable = az.state != MMG_STATE_SETTLING && !(az.flags & MMG_FLAG_POSITION_SETTLING);
+            if (usable && skip_until < 0.0)
+                skip_until = (double)feed.fed / cfg.sample_rate_hz + skip;
+            do {
+                mmg_read_output(G.h, G.obuf, ocap, &nread);
+                for (j = 0; j < nread; j++)
+                    if (usable && skip_until >= 0.0 && G.obuf[j].t_s >= skip_until &&
+                        keep(G.obuf[j].t_s, G.obuf[j].z_re, G.obuf[j].z_im, cur_seg)) {
+                        cli_error("out of memory");
+                        return 1;
+                    }
+            } while (nread == ocap);
         }
-        if (G.rp.have_expected && fed < G.rp.expected) {
-            cli_error("%s: truncated: %llu samples, the sidecar says %llu", mmg_replay_data_name(&G.rp), fed,
-                      G.rp.expected);
+        if (rc < 0 || mmg_replay_check_end(&G.rp, &feed))
             return EXIT_DATA;
-        }
-        if (nonfinite && !allow_nan) {
+        if (feed.nan.samples && !ro.allow_nan) {
             cli_error("%llu non-finite or out-of-range samples: refusing the recording (--allow-nan replays them "
-                      "as missing)", nonfinite);
+                      "as missing)", feed.nan.samples);
             return EXIT_DATA;
         }
         if (mmg_output_dropped(G.h)) {
@@ -581,7 +495,7 @@ int main(int argc, char **argv)
                     return 1;
                 }
             }
-            if (!quiet)
+            if (!ro.quiet)
                 fprintf(stderr, "mmg-allan: position event %d: %lu outputs over %.2f s (tau0 %.6g s), g_dc = %.6g%+.6gi "
                                 "per rad/s, beat %.4g output units\n",
                         chosen, (unsigned long)n, (double)n * tau0, tau0, gdc[0], gdc[1], hypot(c1r, c1i));
@@ -596,7 +510,7 @@ int main(int argc, char **argv)
     if (tau_lo < 0.0)
         tau_lo = 0.0;
     mmg_allan_terms_fit(pts, (size_t)np, n, tau_lo, &terms);
-    if (json) {
+    if (ro.json) {
         long k;
         printf("{\n  \"samples\": %lu,\n  \"tau0_s\": ", (unsigned long)n);
         mmg_json_write_number(stdout, tau0);

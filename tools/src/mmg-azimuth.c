@@ -67,30 +67,6 @@ static void usage(FILE *f)
           f);
 }
 
-typedef struct nan_stats {
-    unsigned long long samples, runs, longest, first, cur;
-} nan_stats;
-
-static void count_bad(nan_stats *ns, unsigned long long index, int bad)
-{
-    if (bad) {
-        if (ns->cur == 0) {
-            ns->runs++;
-            if (ns->samples == 0)
-                ns->first = index;
-        }
-        ns->samples++;
-        ns->cur++;
-        if (ns->cur > ns->longest)
-            ns->longest = ns->cur;
-    } else {
-        ns->cur = 0;
-    }
-}
-
-/* The library's own rejection rule (mmg_feed_samples): non-finite or |s| > 1e30. */
-static int is_bad(double s) { return !(fabs(s) <= 1e30); }
-
 static double now_s(void)
 {
     struct timespec ts;
@@ -155,8 +131,6 @@ static void json_num(const char *key, double v, int comma)
 static struct {
     mmg_replay rp;
     mmg *h;
-    mmg_rec_reader rd;
-    int rd_open;
     void *cal_blob;
     FILE *dump;
     float *fbuf;
@@ -166,8 +140,6 @@ static struct {
 
 static void cleanup(void)
 {
-    if (G.rd_open)
-        mmg_rec_reader_close(&G.rd);
     if (G.dump)
         fclose(G.dump);
     mmg_destroy(G.h);
@@ -185,13 +157,12 @@ int main(int argc, char **argv)
     mmg_config cfg;
     mmg *h = NULL;
     mmg_azimuth az;
-    mmg_rec_reader *rdp = &G.rd;
-    nan_stats ns = {0, 0, 0, 0, 0};
-    const char *input = NULL, *sidecar_path = NULL, *dump_path = NULL, *cal_path = NULL, *name, *iv;
-    const char *data_path;
+    mmg_replay_nan ns;
+    mmg_replay_feed feed;
+    const char *input, *dump_path = NULL, *cal_path = NULL, *name, *iv;
     char err[512];
     char overridden[512] = "";
-    int no_sidecar = 0, json = 0, quiet = 0, allow_nan = 0, encoding = -1, npos = 0, have_att = 0;
+    int encoding, npos = 0, have_att = 0;
     int tty, rc, i = 1, have_sidecar = 0;
     double pos[MAX_POS], dwell = 30.0, roll = 0.0, pitch = 0.0, progress_every = 10.0, check_k = -1.0;
     double temperature = (double)NAN, t_conv = -1.0, last_wall = 0.0, next_line = 0.0;
@@ -205,72 +176,29 @@ int main(int argc, char **argv)
     double *dbuf = NULL;
     mmg_output *obuf = NULL;
     const size_t ocap = 4096;
-    mmg_config flags_cfg;
-    static char flag_names[32][32];
-    const char *flag_val[32];
-    int nflags = 0;
+    mmg_replay_opts ro;
 
     cli_prog = "mmg-azimuth";
-    mmg_config_init(&flags_cfg);
+    mmg_replay_opts_init(&ro);
     while (cli_next(argc, argv, &i, &name, &iv)) {
         const char *v;
-        if (!name) {
-            if (input) {
-                cli_error("more than one recording given ('%s' and '%s')", input, iv);
-                return EXIT_USAGE;
-            }
-            input = iv;
+        /* RECORDING, --sidecar, --no-sidecar, --format, --json, --quiet, --allow-nan, config flags */
+        if ((rc = mmg_replay_opts_parse(&ro, argc, argv, &i, name, iv)) < 0)
+            return EXIT_USAGE;
+        if (rc > 0)
             continue;
+        if (!name) {
+            cli_error("more than one recording given ('%s' and '%s')", ro.input, iv);
+            return EXIT_USAGE;
         }
         if (!strcmp(name, "--help") || !strcmp(name, "-h")) {
             usage(stdout);
             return 0;
         }
-        if (!strcmp(name, "--no-sidecar")) {
-            no_sidecar = 1;
-            continue;
-        }
-        if (!strcmp(name, "--json")) {
-            json = 1;
-            continue;
-        }
-        if (!strcmp(name, "--quiet") || !strcmp(name, "-q")) {
-            quiet = 1;
-            continue;
-        }
-        if (!strcmp(name, "--allow-nan")) {
-            allow_nan = 1;
-            continue;
-        }
         v = cli_value(argc, argv, &i, name, iv);
         if (!v)
             return EXIT_USAGE;
-        if (cli_is_config_option(name)) {
-            /* applied after the sidecar is read; validate the value now */
-            if (cli_config_option(name, v, &flags_cfg) < 0)
-                return EXIT_USAGE;
-            if (nflags == 32) {
-                cli_error("too many config flags");
-                return EXIT_USAGE;
-            }
-            /* keep the option's own name (cli_next's buffer is reused) */
-            snprintf(flag_names[nflags], sizeof(flag_names[nflags]), "%s", name);
-            flag_val[nflags] = v;
-            nflags++;
-            continue;
-        }
-        if (!strcmp(name, "--sidecar"))
-            sidecar_path = v;
-        else if (!strcmp(name, "--format")) {
-            if (!strcmp(v, "f32") || !strcmp(v, "f32le"))
-                encoding = MMG_REC_F32LE;
-            else if (!strcmp(v, "csv"))
-                encoding = MMG_REC_CSV;
-            else {
-                cli_error("--format: want f32 or csv, got '%s'", v);
-                return EXIT_USAGE;
-            }
-        } else if (!strcmp(name, "--samples")) {
+        if (!strcmp(name, "--samples")) {
             if (cli_u64(name, v, &expected))
                 return EXIT_USAGE;
             have_expected = 1;
@@ -323,6 +251,7 @@ int main(int argc, char **argv)
             return EXIT_USAGE;
         }
     }
+    input = ro.input;
     if (!input) {
         cli_error("no recording given (see --help)");
         return EXIT_USAGE;
@@ -342,7 +271,7 @@ int main(int argc, char **argv)
     }
 
     /* ---- where the sidecar and the data are ---- */
-    if (strcmp(input, "-") == 0 && sidecar_path) {
+    if (strcmp(input, "-") == 0 && ro.sidecar) {
         /* in `mmg-sim -o - --sidecar S | mmg-azimuth - --sidecar S` both
          * start at once; mmg-sim writes S before the first sample, so once
          * a byte has arrived S is complete */
@@ -350,7 +279,7 @@ int main(int argc, char **argv)
         if (c != EOF)
             ungetc(c, stdin);
     }
-    rc = mmg_replay_open(&G.rp, input, sidecar_path, no_sidecar, encoding, quiet, err, sizeof(err));
+    rc = mmg_replay_open(&G.rp, input, ro.sidecar, ro.no_sidecar, ro.encoding, ro.quiet, err, sizeof(err));
     if (rc) {
         cli_error("%s", err);
         return rc;
@@ -358,7 +287,6 @@ int main(int argc, char **argv)
     sc = G.rp.sc;
     have_sidecar = G.rp.have_sidecar;
     encoding = G.rp.encoding;
-    data_path = G.rp.data_path;
     if (have_expected && have_sidecar && expected != G.rp.expected) {
         cli_error("--samples %llu contradicts the sidecar's %llu", expected, G.rp.expected);
         return EXIT_USAGE;
@@ -367,20 +295,9 @@ int main(int argc, char **argv)
         G.rp.expected = expected;
         G.rp.have_expected = 1;
     }
-    cfg = sc->config;
-    {
-        /* the flags override, in the order given */
-        int k;
-        for (k = 0; k < nflags; k++) {
-            if (cli_config_option(flag_names[k], flag_val[k], &cfg) < 0)
-                return EXIT_USAGE;
-            if (have_sidecar && strlen(overridden) + strlen(flag_names[k]) + 2 < sizeof(overridden)) {
-                strcat(overridden, overridden[0] ? " " : "");
-                strcat(overridden, flag_names[k]);
-            }
-        }
-    }
-    if (overridden[0] && !quiet)
+    if (mmg_replay_opts_apply(&ro, &G.rp, &cfg, overridden, sizeof(overridden)))
+        return EXIT_USAGE;
+    if (overridden[0] && !ro.quiet)
         cli_warn("%s overrides the sidecar", overridden);
     if (npos > 0) {
         /* positions from the flags: one every dwell seconds from sample 0 */
@@ -422,11 +339,10 @@ int main(int argc, char **argv)
     }
     expected = G.rp.expected;
     have_expected = G.rp.have_expected;
-    if (mmg_rec_reader_open(rdp, data_path, encoding, err, sizeof(err))) {
+    if (mmg_replay_open_data(&G.rp, err, sizeof(err))) {
         cli_error("%s", err);
         return EXIT_DATA;
     }
-    G.rd_open = 1;
 
     /* ---- the handle ---- */
     rc = mmg_create(&cfg, &G.h);
@@ -463,8 +379,8 @@ int main(int argc, char **argv)
                       "t_s,ux,z_re,z_im,beta_rad\n", input);
     }
 
-    tty = !quiet && isatty(fileno(stderr));
-    if (quiet)
+    tty = !ro.quiet && isatty(fileno(stderr));
+    if (ro.quiet)
         progress_every = 0.0;
     next_line = progress_every;
     az.struct_size = sizeof(az);
@@ -472,116 +388,76 @@ int main(int argc, char **argv)
     last_wall = now_s();
 
     /* ---- replay ---- */
-    {
-        const size_t poll = cfg.sample_rate_hz / 100.0 >= 1.0 ? (size_t)(cfg.sample_rate_hz / 100.0) : 1;
-        for (;;) {
-            long got;
-            size_t off = 0, want = BLOCK;
-            /* never read past the expected end: the excess is reported, not fed */
-            if (have_expected && expected - fed < (unsigned long long)want - 1u)
-                want = (size_t)(expected - fed) + 1u; /* + 1: an excess sample is detected, not fed */
-            got = encoding == MMG_REC_F32LE ? mmg_rec_read_f32(rdp, fbuf, want) : mmg_rec_read_f64(rdp, dbuf, want);
-            if (got < 0) {
-                if (tty)
-                    fputc('\n', stderr);
-                cli_error("%s: %s", mmg_replay_data_name(&G.rp), rdp->err);
-                return EXIT_DATA;
+    mmg_replay_feed_init(&feed, fbuf, dbuf, BLOCK, cfg.sample_rate_hz, have_sidecar ? "the sidecar" : "--samples");
+    feed.tty = tty;
+    while ((rc = mmg_replay_next(&G.rp, &feed)) > 0) {
+        size_t k;
+        /* position events exactly at their sample index */
+        for (ev = feed.ev; ev < feed.ev + feed.due; ev++) {
+            const mmg_rec_event *e = &sc->events[ev];
+            /* at sample 0 the handle already is at beta = 0, level:
+             * announcing it again would only add settling */
+            if (!(feed.fed == 0 && e->beta_rad == 0.0)) {
+                rc = mmg_set_position(h, e->beta_rad);
+                if (rc != MMG_OK) {
+                    cli_error("position event %lu (sample %llu, beta %.3f deg): %s", (unsigned long)ev, e->index,
+                              e->beta_rad / CLI_DEG, mmg_strerror(rc));
+                    return rc == MMG_E_POSITIONS ? EXIT_DATA : 1;
+                }
             }
-            if (got == 0)
-                break;
-            if (have_expected && fed + (unsigned long long)got > expected) {
-                if (tty)
-                    fputc('\n', stderr);
-                cli_error("%s: %s disagrees with the data: more than the %llu samples it says",
-                          mmg_replay_data_name(&G.rp), have_sidecar ? "the sidecar" : "--samples", expected);
-                return EXIT_DATA;
-            }
-            while (off < (size_t)got) {
-                size_t n = (size_t)got - off, k;
-                /* position events exactly at their sample index */
-                while (ev < sc->nevents && sc->events[ev].index == fed) {
-                    const mmg_rec_event *e = &sc->events[ev];
-                    /* at sample 0 the handle already is at beta = 0, level:
-                     * announcing it again would only add settling */
-                    if (!(fed == 0 && e->beta_rad == 0.0)) {
-                        rc = mmg_set_position(h, e->beta_rad);
-                        if (rc != MMG_OK) {
-                            cli_error("position event %lu (sample %llu, beta %.3f deg): %s", (unsigned long)ev,
-                                      e->index, e->beta_rad / CLI_DEG, mmg_strerror(rc));
-                            return rc == MMG_E_POSITIONS ? EXIT_DATA : 1;
-                        }
-                    }
-                    if (e->roll_rad != 0.0 || e->pitch_rad != 0.0 || ev > 0) {
-                        rc = mmg_set_attitude(h, e->roll_rad, e->pitch_rad);
-                        if (rc != MMG_OK) {
-                            cli_error("position event %lu: attitude: %s", (unsigned long)ev, mmg_strerror(rc));
-                            return rc == MMG_E_POSITIONS ? EXIT_DATA : 1;
-                        }
-                    }
-                    ev++;
-                }
-                if (ev < sc->nevents && sc->events[ev].index - fed < n)
-                    n = (size_t)(sc->events[ev].index - fed);
-                {
-                    size_t to_poll = poll - (size_t)(fed % poll);
-                    if (to_poll < n)
-                        n = to_poll;
-                }
-                if (encoding == MMG_REC_F32LE) {
-                    for (k = 0; k < n; k++)
-                        count_bad(&ns, fed + k, is_bad((double)fbuf[off + k]));
-                    mmg_feed_samples(h, fbuf + off, n);
-                } else {
-                    for (k = 0; k < n; k++)
-                        count_bad(&ns, fed + k, is_bad(dbuf[off + k]));
-                    mmg_feed_samples_f64(h, dbuf + off, n);
-                }
-                off += n;
-                fed += n;
-                if (fed % poll == 0) {
-                    double t = (double)fed / cfg.sample_rate_hz;
-                    mmg_get_azimuth(h, &az);
-                    if (t_conv < 0.0 && az.state == MMG_STATE_CONVERGED)
-                        t_conv = az.elapsed_s;
-                    if (tty) {
-                        double w = now_s();
-                        if (w - last_wall >= 0.1) {
-                            last_wall = w;
-                            progress(1, have_expected ? (double)fed / (double)expected : -1.0, t, &az, 0);
-                        }
-                    } else if (progress_every > 0.0 && t >= next_line) {
-                        next_line += progress_every * floor((t - next_line) / progress_every + 1.0);
-                        progress(0, have_expected ? (double)fed / (double)expected : -1.0, t, &az, 0);
-                    }
-                }
-                if (dump) {
-                    size_t got_out;
-                    do {
-                        mmg_read_output(h, obuf, ocap, &got_out);
-                        for (k = 0; k < got_out; k++, nout++)
-                            if (nout % (unsigned long long)dump_every == 0) {
-                                fprintf(dump, "%.9f,%.9g,%.9g,%.9g,%.9g\n", obuf[k].t_s, -obuf[k].z_im, obuf[k].z_re,
-                                        obuf[k].z_im, obuf[k].beta_rad);
-                                dumped++;
-                            }
-                    } while (got_out == ocap);
+            if (e->roll_rad != 0.0 || e->pitch_rad != 0.0 || ev > 0) {
+                rc = mmg_set_attitude(h, e->roll_rad, e->pitch_rad);
+                if (rc != MMG_OK) {
+                    cli_error("position event %lu: attitude: %s", (unsigned long)ev, mmg_strerror(rc));
+                    return rc == MMG_E_POSITIONS ? EXIT_DATA : 1;
                 }
             }
         }
+        mmg_replay_feed_run(&G.rp, &feed, h);
+        fed = feed.fed;
+        if (fed % feed.poll == 0) {
+            double t = (double)fed / cfg.sample_rate_hz;
+            mmg_get_azimuth(h, &az);
+            if (t_conv < 0.0 && az.state == MMG_STATE_CONVERGED)
+                t_conv = az.elapsed_s;
+            if (tty) {
+                double w = now_s();
+                if (w - last_wall >= 0.1) {
+                    last_wall = w;
+                    progress(1, have_expected ? (double)fed / (double)expected : -1.0, t, &az, 0);
+                }
+            } else if (progress_every > 0.0 && t >= next_line) {
+                next_line += progress_every * floor((t - next_line) / progress_every + 1.0);
+                progress(0, have_expected ? (double)fed / (double)expected : -1.0, t, &az, 0);
+            }
+        }
+        if (dump) {
+            size_t got_out;
+            do {
+                mmg_read_output(h, obuf, ocap, &got_out);
+                for (k = 0; k < got_out; k++, nout++)
+                    if (nout % (unsigned long long)dump_every == 0) {
+                        fprintf(dump, "%.9f,%.9g,%.9g,%.9g,%.9g\n", obuf[k].t_s, -obuf[k].z_im, obuf[k].z_re,
+                                obuf[k].z_im, obuf[k].beta_rad);
+                        dumped++;
+                    }
+            } while (got_out == ocap);
+        }
     }
-    mmg_rec_reader_close(rdp);
-    G.rd_open = 0;
+    if (rc < 0)
+        return EXIT_DATA;
+    fed = feed.fed;
+    ev = feed.ev;
+    ns = feed.nan;
+    mmg_replay_close_data(&G.rp);
     mmg_get_azimuth(h, &az);
     if (t_conv < 0.0 && az.state == MMG_STATE_CONVERGED)
         t_conv = az.elapsed_s;
     if (tty)
         progress(1, 1.0, (double)fed / cfg.sample_rate_hz, &az, 1);
 
-    if (have_expected && fed < expected) {
-        cli_error("%s: truncated: %llu samples, %s %llu", mmg_replay_data_name(&G.rp), fed,
-                  have_sidecar ? "the sidecar says" : "--samples says", expected);
+    if (mmg_replay_check_end(&G.rp, &feed))
         return EXIT_DATA;
-    }
     if (fed == 0) {
         cli_error("%s: no samples", mmg_replay_data_name(&G.rp));
         return EXIT_DATA;
@@ -601,13 +477,13 @@ int main(int argc, char **argv)
         }
     }
     if (ns.samples) {
-        if (!allow_nan) {
+        if (!ro.allow_nan) {
             cli_error("%llu non-finite or out-of-range samples in %llu run(s) (longest %llu, first at sample "
                       "%llu): refusing the recording (--allow-nan replays them as missing)",
                       ns.samples, ns.runs, ns.longest, ns.first);
             return EXIT_DATA;
         }
-        if (!quiet)
+        if (!ro.quiet)
             cli_warn("%llu non-finite or out-of-range samples in %llu run(s) (longest %llu, first at sample %llu) "
                      "were treated as missing; the library rejected %llu",
                      ns.samples, ns.runs, ns.longest, ns.first, az.rejected);
@@ -635,7 +511,7 @@ int main(int argc, char **argv)
             }
             truth_ok = az.state != MMG_STATE_SETTLING && isfinite(nsig) && nsig <= check_k;
         }
-        if (json) {
+        if (ro.json) {
             printf("{\n  \"input\": ");
             mmg_json_write_string(stdout, input);
             printf(",\n  \"encoding\": \"%s\",\n  \"samples\": %llu,\n", mmg_rec_encoding_name(encoding), fed);
