@@ -71,10 +71,11 @@ static void hill_vs_dense(void **st)
 }
 
 /* Hill vs time-domain integration of eq. (7): start RK4 exactly on Hill's
- * α(0), α'(0) and integrate 0.25 s (3 beat-free... 500 drive periods) at
- * 4000 steps per drive period; if Hill's solution were off by δ, a free
- * transient of size δ would appear. RK4's own steady-state error is
- * O((hω)^4) = 6e-12 at hω = 1.6e-3. Required: <= 1e-9 relative. */
+ * α(0), α'(0) and integrate 0.1 s (about 200 drive periods) at 8000 steps
+ * per drive period; if Hill's solution were off by δ, a free transient of
+ * size δ would appear. RK4's own error at hω = 7.9e-4 is ~1e-11 here (at
+ * 4000 steps it was 1.4e-10: the integrator, not Hill, sets the figure).
+ * Required (issue 3): <= 1e-10 relative. */
 static void hill_vs_time_domain(void **st)
 {
     mmg_config cfgs[2];
@@ -86,8 +87,8 @@ static void hill_vs_time_domain(void **st)
         mmg_sense p = sense_of(&cfgs[c]);
         mmg_hill h;
         mmg_cplx F = mmg_c(0.4, -1.3); /* complex forcing amplitude F̂ */
-        double T = 2 * PI / p.wd, hstep = T / 4000.0, t = 0, x, v, amp = 0, maxerr = 0;
-        long s, steps = (long)(0.25 / hstep);
+        double T = 2 * PI / p.wd, hstep = T / 8000.0, t = 0, x, v, amp = 0, maxerr = 0;
+        long s, steps = (long)(0.1 / hstep);
         int k;
         assert_int_equal(mmg_hill_solve(&p, &h), 0);
 #define HILL_AT(tt, X, V)                                                               \
@@ -128,7 +129,7 @@ static void hill_vs_time_domain(void **st)
             }
         }
         printf("# hill vs RK4 (config %d): max |Δα| / max|α| = %.3g\n", c, maxerr / amp);
-        CHECK_LE(maxerr / amp, 1e-9);
+        CHECK_LE(maxerr / amp, 1e-10);
 #undef RHS
 #undef HILL_AT
     }
