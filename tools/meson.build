@@ -10,7 +10,7 @@ if sim_sources.length() > 0
   mmg_rec_inc = include_directories('common')
   mmg_tools_common = static_library('mmg_tools_common',
     mmg_rec_sources + files('common/cli.c', 'common/allan.c', 'common/calmodel.c',
-      'common/replay.c'),
+      'common/replay.c', 'common/fitplan.c'),
     include_directories : [inc, mmg_rec_inc],
     dependencies : [mmg_cal_dep])
   mmg_tools_dep = declare_dependency(link_with : mmg_tools_common,
@@ -27,7 +27,7 @@ if sim_sources.length() > 0
     dependencies : [mmg_tools_dep], install : true)
   mmg_azimuth_exe = executable('mmg-azimuth', 'src/mmg-azimuth.c',
     dependencies : [mmg_tools_dep], install : true)
-  mmg_cal_exe = executable('mmg-cal', 'src/mmg-cal.c',
+  mmg_cal_exe = executable('mmg-cal', 'src/mmg-cal.c', 'src/mmg-cal-fit.c',
     dependencies : [mmg_tools_dep], install : true)
   mmg_allan_exe = executable('mmg-allan', 'src/mmg-allan.c',
     dependencies : [mmg_tools_dep], install : true)

@@ -330,8 +330,8 @@ typedef struct mmg_cal_fit_result {
  * @param[out] out      result; the caller sets out->struct_size. Filled
  *                      (message set) also on failure.
  * @return #MMG_OK; #MMG_E_NULL; #MMG_E_STRUCT_SIZE; #MMG_E_CONFIG (invalid
- *         nominal configuration); #MMG_E_RANGE (segment outside its run, too
- *         short, or overlapping); #MMG_E_UNIDENTIFIABLE; #MMG_E_NO_CONVERGENCE;
+ *         nominal configuration); #MMG_E_RANGE (a non-finite sample, a segment outside its
+ *         run, too short, or overlapping); #MMG_E_UNIDENTIFIABLE; #MMG_E_NO_CONVERGENCE;
  *         #MMG_E_INCONSISTENT (χ²/dof above 25: the runs disagree).
  * @par Thread safety
  * Thread-safe: reads nominal and runs (the samples are not modified and may be shared with

@@ -346,6 +346,17 @@ MMG_API int mmg_cal_fit(const mmg_config *nominal, const mmg_cal_run *runs, size
             mmg_msg_str(&m, ": give exactly one of samples_f32/samples_f64, and >= 1 segment");
             FAIL(MMG_E_NULL);
         }
+        /* the chain treats a non-finite sample as missing, which would bias
+         * the segment's coefficients: a calibration run must be complete */
+        for (k = 0; k < rr->n; k++)
+            if (rr->samples_f32 ? !isfinite(rr->samples_f32[k]) : !isfinite(rr->samples_f64[k])) {
+                mmg_msg_str(&m, "run ");
+                mmg_msg_int(&m, (long)i);
+                mmg_msg_str(&m, ": sample ");
+                mmg_msg_int(&m, (long)k);
+                mmg_msg_str(&m, " is not finite (calibration runs must be complete)");
+                FAIL(MMG_E_RANGE);
+            }
         for (k = 0; k < rr->nsegments; k++) {
             const mmg_cal_segment *s = &rr->segments[k];
             size_t j;

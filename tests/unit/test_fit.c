@@ -227,12 +227,42 @@ static void bad_input(void **st)
     assert_int_equal(mmg_cal_fit(&nominal, r, 2, &f), MMG_E_CONFIG);
 }
 
+/* Regression (non-finite calibration samples): the chain treats a NaN as a
+ * missing sample, which biased the segment coefficients without a word;
+ * mmg_cal_fit now refuses the run and names the sample. */
+static void nonfinite_sample_refused(void **st)
+{
+    mmg_config nominal;
+    mmg_cal_run r[2];
+    mmg_cal_fit_result f;
+    float *copy;
+    size_t n = (size_t)g_on.n, bad = n / 3;
+    int rc;
+    (void)st;
+    mmg_config_init(&nominal);
+    copy = malloc(n * sizeof(*copy));
+    assert_non_null(copy);
+    memcpy(copy, d_on.f32, n * sizeof(*copy));
+    copy[bad] = (float)NAN;
+    runs(r);
+    r[0].samples_f32 = copy;
+    f.struct_size = sizeof(f);
+    rc = mmg_cal_fit(&nominal, r, 2, &f);
+    assert_int_equal(rc, MMG_E_RANGE);
+    assert_non_null(strstr(f.message, "not finite"));
+    printf("# NaN at sample %lu: %s\n", (unsigned long)bad, f.message);
+    copy[bad] = (float)INFINITY;
+    assert_int_equal(mmg_cal_fit(&nominal, r, 2, &f), MMG_E_RANGE);
+    free(copy);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(recovers_parameters),
         cmocka_unit_test(fitted_table_fixes_heading),
         cmocka_unit_test(bad_input),
+        cmocka_unit_test(nonfinite_sample_refused),
     };
     g_argc = argc;
     g_argv = argv;

@@ -2,44 +2,22 @@
  * docs/cal-model-format.md). */
 #include "calmodel.h"
 
+#include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "cli.h"
 
 #include "json.h"
 #include "recording.h"
 
 const char *const mmg_calmodel_names[MMG_CALMODEL_NQ] = {"f0_hz", "q", "pump_depth", "pump_phase_rad", "scale"};
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 5, 6)))
-#endif
-static int fail(const mmg_json_doc *doc, size_t i, char *err, size_t cap, const char *fmt, ...)
-{
-    char msg[384];
-    const mmg_json_node *nd = mmg_json_node_at(doc, i);
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof(msg), fmt, ap);
-    va_end(ap);
-    if (err && cap) {
-        if (nd)
-            snprintf(err, cap, "model line %u: %s", nd->line, msg);
-        else
-            snprintf(err, cap, "model: %s", msg);
-    }
-    return -1;
-}
-
-static int num(const mmg_json_doc *doc, size_t i, const char *name, double *out, char *err, size_t cap)
-{
-    const mmg_json_node *nd = mmg_json_node_at(doc, i);
-    if (!nd || nd->type != MMG_JSON_NUMBER)
-        return fail(doc, i, err, cap, "\"%s\" must be a number", name);
-    *out = nd->number;
-    return 0;
-}
+/* "model line L: ..." errors (json.h) */
+#define fail(doc, i, err, cap, ...) mmg_json_fail(doc, i, err, cap, "model", __VA_ARGS__)
+#define num(doc, i, name, out, err, cap) mmg_json_get_number(doc, i, "model", name, out, err, cap)
 
 static int qindex(const char *key)
 {
@@ -288,4 +266,43 @@ void mmg_calmodel_finish(mmg_calmodel_file *out)
         m->phase_pts = out->pts[3];
         m->scale_pts = out->pts[4];
     }
+}
+
+int mmg_calmodel_write_table(const mmg_config *cfg, const mmg_cal_model *m, const char *path, const char *source,
+                             int quiet)
+{
+    size_t len = 0;
+    void *buf;
+    FILE *f;
+    int rc = mmg_cal_table_build(cfg, m, NULL, 0, &len);
+    if (rc == MMG_E_BUFFER || rc == MMG_OK) {
+        buf = malloc(len ? len : 1);
+        if (!buf) {
+            cli_error("out of memory");
+            return 1;
+        }
+        rc = mmg_cal_table_build(cfg, m, buf, len, &len);
+    } else {
+        buf = NULL;
+    }
+    if (rc != MMG_OK) {
+        cli_error("%s: cannot build the table: %s (%s)", source, mmg_strerror(rc), cli_err_name(rc));
+        free(buf);
+        return EXIT_DATA;
+    }
+    f = fopen(path, "wb");
+    if (!f || fwrite(buf, 1, len, f) != len || fclose(f)) {
+        cli_error("cannot write %s: %s", path, strerror(errno));
+        free(buf);
+        return 1;
+    }
+    if (!quiet) {
+        mmg_cal_table_info info;
+        info.struct_size = sizeof(info);
+        mmg_cal_table_check(buf, len, &info);
+        fprintf(stderr, "mmg-cal: %s: %u points over %g ... %g deg C (t_ref %g), %lu bytes\n", path, info.points,
+                info.t_min, info.t_max, info.t_ref, (unsigned long)len);
+    }
+    free(buf);
+    return 0;
 }

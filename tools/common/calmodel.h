@@ -40,5 +40,12 @@ int mmg_calmodel_parse(const char *text, size_t len, mmg_calmodel_file *out, cha
 /** Build out->model from what the file gave and out->config (after any command-line overrides).
  *  The model points into out: do not copy the struct afterwards. */
 void mmg_calmodel_finish(mmg_calmodel_file *out);
+/**
+ * Build the table of model m for cfg (mmg_cal_table_build) and write it to path. Errors are
+ * printed as one line naming `source` (what the model came from); unless quiet, a summary goes
+ * to stderr. Returns the exit status: 0, EXIT_DATA (the model gives no table) or 1 (I/O, memory).
+ */
+int mmg_calmodel_write_table(const mmg_config *cfg, const mmg_cal_model *m, const char *path, const char *source,
+                             int quiet);
 
 #endif

@@ -314,6 +314,9 @@ const char *cli_err_name(int err)
     case MMG_E_CAL_MISMATCH: return "MMG_E_CAL_MISMATCH";
     case MMG_E_NO_CALIBRATION: return "MMG_E_NO_CALIBRATION";
     case MMG_E_TEMPERATURE: return "MMG_E_TEMPERATURE";
+    case MMG_E_UNIDENTIFIABLE: return "MMG_E_UNIDENTIFIABLE";
+    case MMG_E_NO_CONVERGENCE: return "MMG_E_NO_CONVERGENCE";
+    case MMG_E_INCONSISTENT: return "MMG_E_INCONSISTENT";
     default: return "MMG_E_?";
     }
 }

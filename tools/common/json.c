@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -618,4 +619,31 @@ void mmg_json_write_number(FILE *f, double x)
         fputs(signbit(x) ? "-0.0" : "0", f); /* keep the sign: it is what was simulated */
     else
         fprintf(f, "%.17g", x);
+}
+
+int mmg_json_fail(const mmg_json_doc *doc, size_t i, char *err, size_t cap, const char *what, const char *fmt, ...)
+{
+    char msg[384];
+    const mmg_json_node *nd = mmg_json_node_at(doc, i);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof(msg), fmt, ap);
+    va_end(ap);
+    if (err && cap) {
+        if (nd)
+            snprintf(err, cap, "%s%sline %u: %s", what ? what : "", what ? " " : "", nd->line, msg);
+        else
+            snprintf(err, cap, "%s%s%s", what ? what : "", what ? ": " : "", msg);
+    }
+    return -1;
+}
+
+int mmg_json_get_number(const mmg_json_doc *doc, size_t i, const char *what, const char *name, double *out,
+                        char *err, size_t cap)
+{
+    const mmg_json_node *nd = mmg_json_node_at(doc, i);
+    if (!nd || nd->type != MMG_JSON_NUMBER)
+        return mmg_json_fail(doc, i, err, cap, what, "\"%s\" must be a number", name);
+    *out = nd->number;
+    return 0;
 }

@@ -81,6 +81,17 @@ const char *mmg_json_key(const mmg_json_doc *doc, size_t i);    /* "" if none */
 const char *mmg_json_string(const mmg_json_doc *doc, size_t i); /* "" if not a string */
 const char *mmg_json_type_name(mmg_json_type t);
 
+/* Located one-line errors for the tools' file readers: writes
+ * "<what> line L: <message>" (just "line L: ..." when what is NULL, and
+ * "<what>: <message>" when i is no node) to err and returns -1. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 6, 7)))
+#endif
+int mmg_json_fail(const mmg_json_doc *doc, size_t i, char *err, size_t cap, const char *what, const char *fmt, ...);
+/* Node i as a number: 0 with *out, or mmg_json_fail(... "\"name\" must be a number"). */
+int mmg_json_get_number(const mmg_json_doc *doc, size_t i, const char *what, const char *name, double *out,
+                        char *err, size_t cap);
+
 /* Writers (for sidecars): a JSON string literal with escapes, and a double
  * that reads back to the same bits ("%.17g"; non-finite values become null). */
 void mmg_json_write_string(FILE *f, const char *s);

@@ -30,20 +30,8 @@ static int set_err(char *err, size_t cap, const char *fmt, ...)
     return -1;
 }
 
-/* An error about node i: "<what> line L: <msg>". */
-PRINTF_LIKE(5, 6)
-static int node_err(const mmg_json_doc *doc, size_t i, char *err, size_t cap, const char *fmt, ...)
-{
-    const mmg_json_node *nd = mmg_json_node_at(doc, i);
-    char msg[384];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof(msg), fmt, ap);
-    va_end(ap);
-    if (nd)
-        return set_err(err, cap, "line %u: %s", nd->line, msg);
-    return set_err(err, cap, "%s", msg);
-}
+/* An error about node i: "line L: <msg>" (json.h). */
+#define node_err(doc, i, err, cap, ...) mmg_json_fail(doc, i, err, cap, NULL, __VA_ARGS__)
 
 /* ---- typed member access ---------------------------------------------- */
 

@@ -2,13 +2,15 @@
  *   mmg-cal steady [config flags] [--json]     exact steady state (mmg_cal_steady)
  *   mmg-cal build MODEL.json -o TABLE          calibration table from a temperature model
  *   mmg-cal show TABLE [--json]                header and points of a table
- *   mmg-cal check TABLE                        validate a table (exit 0, or 3 with the error) */
+ *   mmg-cal check TABLE                        validate a table (exit 0, or 3 with the error)
+ *   mmg-cal fit PLAN.json [-o TABLE]           identify the plant from recordings (mmg-cal-fit.c) */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "cal_fit_cmd.h"
 #include "calmodel.h"
 #include "cli.h"
 #include "json.h"
@@ -23,6 +25,8 @@ static void usage(FILE *f)
           "       mmg-cal build MODEL.json -o TABLE [config flags] [--quiet]\n"
           "       mmg-cal show TABLE [--json]\n"
           "       mmg-cal check TABLE\n"
+          "       mmg-cal fit PLAN.json [-o TABLE] [--model-out MODEL.json] [--json] [--quiet]\n"
+          "               [config flags]\n"
           "\n"
           "steady  the exact (Hill's method) steady state of eq. (7) for a configuration:\n"
           "        z = D + B e^{i Delta t} for unit rate (F_r = 1) and unit quadrature\n"
@@ -33,11 +37,19 @@ static void usage(FILE *f)
           "        file's \"config\" (mmg_cal_table_build).\n"
           "show    print a table's header and every grid point.\n"
           "check   validate a table: exit 0, or 3 with the distinct MMG_E_CAL_* error.\n"
+          "fit     identify f0, Q, pump depth, pump phase and scale factor (with quadrature,\n"
+          "        rate offset and feedthrough) from calibration recordings listed in a plan\n"
+          "        (docs/cal-fit-format.md), one fit per temperature point (mmg_cal_fit);\n"
+          "        prints estimates with 1-sigma and the fit report, writes the table with\n"
+          "        -o and the temperature model (for `build`) with --model-out. The nominal\n"
+          "        config (starting guess) is the first recording's, then the plan's\n"
+          "        \"config\", then the config flags. No table is written on any failure.\n"
           "\n",
           f);
     cli_config_help(f);
     fputs("\nExit status: 0 ok; 1 library or I/O failure; 2 bad command line;\n"
-          "3 bad input file (model or table); steady: 3 if the configuration is unstable.\n",
+          "3 bad input file (model, table, plan or recording; fit: a fit that fails);\n"
+          "steady: 3 if the configuration is unstable.\n",
           f);
 }
 
@@ -315,10 +327,8 @@ static int cmd_build(int argc, char **argv)
     const char *model_path = NULL, *out_path = NULL, *name, *iv;
     mmg_calmodel_file *mf;
     char *text = NULL, err[512];
-    size_t len, tlen = 0;
-    void *buf;
+    size_t len;
     int i = 2, rc, quiet = 0;
-    FILE *f;
     static char flag_names[64][32];
     const char *flag_val[64];
     int nflags = 0, k;
@@ -385,54 +395,21 @@ static int cmd_build(int argc, char **argv)
         return EXIT_DATA;
     }
     mmg_calmodel_finish(mf);
-    rc = mmg_cal_table_build(&mf->config, &mf->model, NULL, 0, &tlen);
-    if (rc != MMG_OK && rc != MMG_E_BUFFER) {
-        cli_error("%s: cannot build the table: %s (%s)", model_path, mmg_strerror(rc), cli_err_name(rc));
-        free(mf);
-        return EXIT_DATA;
-    }
-    buf = malloc(tlen ? tlen : 1);
-    if (!buf) {
-        free(mf);
-        cli_error("out of memory");
-        return 1;
-    }
-    rc = mmg_cal_table_build(&mf->config, &mf->model, buf, tlen, &tlen);
-    if (rc != MMG_OK) {
-        cli_error("%s: cannot build the table: %s (%s)", model_path, mmg_strerror(rc), cli_err_name(rc));
-        free(buf);
-        free(mf);
-        return EXIT_DATA;
-    }
-    f = fopen(out_path, "wb");
-    if (!f || fwrite(buf, 1, tlen, f) != tlen || fclose(f)) {
-        cli_error("cannot write %s: %s", out_path, strerror(errno));
-        free(buf);
-        free(mf);
-        return 1;
-    }
-    if (!quiet) {
-        mmg_cal_table_info info;
-        info.struct_size = sizeof(info);
-        mmg_cal_table_check(buf, tlen, &info);
-        fprintf(stderr, "mmg-cal: %s: %u points over %g ... %g deg C (t_ref %g), %lu bytes\n", out_path, info.points,
-                info.t_min, info.t_max, info.t_ref, (unsigned long)tlen);
-    }
-    free(buf);
+    rc = mmg_calmodel_write_table(&mf->config, &mf->model, out_path, model_path, quiet);
     free(mf);
-    return 0;
+    return rc;
 }
 
 int main(int argc, char **argv)
 {
     cli_prog = "mmg-cal";
     if (argc < 2) {
-        cli_error("no command: steady, build, show or check (see --help)");
+        cli_error("no command: steady, build, show, check or fit (see --help)");
         return EXIT_USAGE;
     }
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help") ||
         ((!strcmp(argv[1], "steady") || !strcmp(argv[1], "build") || !strcmp(argv[1], "show") ||
-          !strcmp(argv[1], "check")) &&
+          !strcmp(argv[1], "check") || !strcmp(argv[1], "fit")) &&
          sub_help(argc, argv))) {
         usage(stdout);
         return 0;
@@ -445,6 +422,8 @@ int main(int argc, char **argv)
         return cmd_check_show(argc, argv, 1);
     if (!strcmp(argv[1], "check"))
         return cmd_check_show(argc, argv, 0);
-    cli_error("unknown command '%s': steady, build, show or check (see --help)", argv[1]);
+    if (!strcmp(argv[1], "fit"))
+        return mmg_cal_cmd_fit(argc, argv);
+    cli_error("unknown command '%s': steady, build, show, check or fit (see --help)", argv[1]);
     return EXIT_USAGE;
 }

@@ -61,6 +61,11 @@ if py3.found()
     depends : tool_exes + [pyrun], suite : 'tools', protocol : 'tap', timeout : 900)
   test('mmg-cal build/show/check and corrupt tables', pyrun, args : tt + ['--tools', tools_dir, 'cal'],
     depends : tool_exes + [pyrun], suite : 'tools', protocol : 'tap', timeout : 900)
+  # mmg-cal fit: the recommended procedure (10 s per segment) on an
+  # off-nominal device, the table it writes, and bad plans and recordings
+  test('mmg-cal fit (procedure, table, bad plans)', pyrun,
+    args : [py3.full_path(), files('calfit_test.py'), '--tools', tools_dir, '--seconds', '10'],
+    depends : tool_exes + [pyrun], suite : 'tools', protocol : 'tap', timeout : 900)
   test('mmg-allan --series slopes', pyrun, args : tt + ['--tools', tools_dir, 'allan-series'],
     depends : tool_exes + [pyrun], suite : 'tools', timeout : 300)
   test('mmg-allan ARW of the rate channel vs theory', pyrun, args : tt + ['--tools', tools_dir, 'allan'],

@@ -10,6 +10,8 @@
 #include <string.h>
 
 #include "calmodel.h"
+#include "cli.h"
+#include "fitplan.h"
 #include "json.h"
 #include "recording.h"
 
@@ -289,8 +291,79 @@ static void model_cases(void)
     free(m);
 }
 
+/* Regression (MMG_E_? in messages): cli_err_name() lacked the calibration
+ * fit codes, so `mmg-cal fit` printed "MMG_E_?"; every code the library
+ * names (mmg_strerror) must have its MMG_E_* name. */
+static void error_names(void)
+{
+    int code;
+    for (code = 0; code >= -100; code--)
+        if (strcmp(mmg_strerror(code), "unknown error") != 0)
+            CHECK(strcmp(cli_err_name(code), "MMG_E_?") != 0, "code %d (%s) has no name", code, mmg_strerror(code));
+}
+
+/* The `mmg-cal fit` plan parser: a good plan, and every byte mutation of
+ * it parses or fails with one line (no crash, no leak under valgrind). */
+static void fitplan_cases(void)
+{
+    static const char good[] =
+        "{\"format\": \"mmg-cal-fit\", \"version\": 1, \"config\": {\"sense_q\": 990},\n"
+        " \"points\": [{\"t\": 20, \"runs\": [{\"recording\": \"a.json\", \"rate_rad_s\": 0.001},\n"
+        "   {\"recording\": \"b.json\", \"segments\": [{\"first\": 0, \"count\": 100, \"rate_rad_s\": -1e-3,"
+        " \"pump_on\": false}, {\"first\": 100, \"count\": 5, \"rate_rad_s\": 0}]}]},\n"
+        "  {\"t\": 30, \"runs\": [{\"recording\": \"c.json\", \"rate_rad_s\": 0, \"pump_on\": true}]}]}";
+    mmg_fitplan *plan = malloc(sizeof(*plan));
+    mmg_config cfg;
+    char err[512];
+    size_t len = strlen(good), k;
+    int m;
+    char *text = malloc(len + 1);
+    if (!plan || !text) {
+        CHECK(0, "out of memory");
+        free(plan);
+        free(text);
+        return;
+    }
+    memcpy(text, good, len + 1);
+    CHECK(mmg_fitplan_parse(text, len, plan, err, sizeof(err)) == 0, "good plan refused: %s", err);
+    CHECK(plan->npoints == 2 && plan->points[0].nruns == 2 && plan->points[1].nruns == 1, "plan shape");
+    CHECK(plan->points[0].runs[0].whole && plan->points[0].runs[0].seg[0].rate_rad_s == 0.001 &&
+              plan->points[0].runs[0].seg[0].pump == MMG_FITPLAN_PUMP_SIDECAR,
+          "whole-recording run");
+    CHECK(!plan->points[0].runs[1].whole && plan->points[0].runs[1].nseg == 2 &&
+              plan->points[0].runs[1].seg[0].pump == 0 && plan->points[0].runs[1].seg[1].first == 100,
+          "segments");
+    CHECK(plan->points[1].runs[0].seg[0].pump == 1 && plan->points[1].t_celsius == 30.0, "second point");
+    mmg_config_init(&cfg);
+    CHECK(mmg_fitplan_apply_config(plan, &cfg, err, sizeof(err)) == 0 && cfg.sense_q == 990.0, "config");
+    mmg_fitplan_free(plan);
+    for (k = 0; k < 3000; k++) {
+        size_t n = len;
+        text = malloc(len + 1);
+        if (!text)
+            break;
+        memcpy(text, good, len + 1);
+        for (m = 0; m < 1 + (int)(rnd() % 3); m++) {
+            size_t at = (size_t)(rnd() % len);
+            switch (rnd() % 3) {
+            case 0: text[at] = (char)(rnd() & 0xff); break;
+            case 1: text[at] = "{}[],:\"0-e.tfn "[rnd() % 15]; break;
+            default: n = at; break; /* truncate */
+            }
+        }
+        err[0] = '\0';
+        if (mmg_fitplan_parse(text, n, plan, err, sizeof(err)) == 0)
+            mmg_fitplan_free(plan);
+        else
+            CHECK(err[0] != '\0' && strchr(err, '\n') == NULL, "mutant %lu: no one-line reason", (unsigned long)k);
+    }
+    free(plan);
+}
+
 int main(void)
 {
+    error_names();
+    fitplan_cases();
     json_cases();
     roundtrip();
     sidecar_errors();
