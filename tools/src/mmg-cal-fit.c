@@ -20,7 +20,8 @@
 #define MAX_FLAGS 64
 #define SINGLE_POINT_HALF_RANGE 0.5 /* °C: a one-temperature table claims no more */
 
-static const char *const pname[MMG_CAL_NPARAMS] = {"f0_hz", "q", "pump_depth", "pump_phase_rad", "scale"};
+/* parameter names, in mmg_cal_fit_result order (f0, Q, m, φ_p, scale) */
+#define pname mmg_calmodel_names
 
 /* One recording, loaded whole. */
 typedef struct loaded {
@@ -292,65 +293,46 @@ static void print_json(const fit_job *j, const char *table)
     fputs("\n}\n", stdout);
 }
 
-/* The temperature model of the fitted points (as mmg_cal_model): constant
- * over a small range for one point, tabulated (interpolated by the runtime)
- * for several. */
-typedef struct fitted_model {
-    mmg_cal_model m;
-    double *t, *v[MMG_CAL_NPARAMS];
-} fitted_model;
-
-static int make_model(const fit_job *j, fitted_model *fm)
+/* The fitted points as a temperature-model file (calmodel.h), turned into
+ * an mmg_cal_model by mmg_calmodel_finish: constant over a small range for
+ * one point, tabulated (interpolated by the runtime) for several. */
+static void make_model(const fit_job *j, mmg_calmodel_file *mf)
 {
     size_t n = j->plan.npoints, p;
     int q;
-    memset(fm, 0, sizeof(*fm));
-    mmg_cal_model_init(&j->nominal, &fm->m);
-    fm->m.t_ref = j->plan.points[0].t_celsius;
-    if (n == 1) {
-        const mmg_cal_fit_result *f = &j->res[0];
-        double *c0[MMG_CAL_NPARAMS] = {fm->m.f0_hz, fm->m.q, fm->m.pump_depth, fm->m.pump_phase_rad, fm->m.scale};
-        const double est[MMG_CAL_NPARAMS] = {f->f0_hz, f->q, f->pump_depth, f->pump_phase_rad, f->scale};
-        for (q = 0; q < MMG_CAL_NPARAMS; q++) {
-            memset(c0[q], 0, 4 * sizeof(double));
-            c0[q][0] = est[q];
-        }
-        fm->m.t_min = j->plan.have_range ? j->plan.t_min : fm->m.t_ref - SINGLE_POINT_HALF_RANGE;
-        fm->m.t_max = j->plan.have_range ? j->plan.t_max : fm->m.t_ref + SINGLE_POINT_HALF_RANGE;
-        fm->m.grid = 2;
-        return 0;
-    }
-    fm->t = malloc(n * sizeof(double));
-    for (q = 0; q < MMG_CAL_NPARAMS; q++)
-        fm->v[q] = malloc(n * sizeof(double));
-    if (!fm->t || !fm->v[0] || !fm->v[1] || !fm->v[2] || !fm->v[3] || !fm->v[4])
-        return -1;
+    memset(mf, 0, sizeof(*mf));
+    mf->config = j->nominal;
+    mf->have_t_ref = 1;
+    mf->t_ref = j->plan.points[0].t_celsius;
     for (p = 0; p < n; p++) {
         const mmg_cal_fit_result *f = &j->res[p];
-        fm->t[p] = j->plan.points[p].t_celsius;
-        fm->v[0][p] = f->f0_hz, fm->v[1][p] = f->q, fm->v[2][p] = f->pump_depth;
-        fm->v[3][p] = f->pump_phase_rad, fm->v[4][p] = f->scale;
+        const double est[MMG_CAL_NPARAMS] = {f->f0_hz, f->q, f->pump_depth, f->pump_phase_rad, f->scale};
+        mf->t[p] = j->plan.points[p].t_celsius;
+        for (q = 0; q < MMG_CAL_NPARAMS; q++) {
+            mf->pts[q][p] = est[q];
+            mf->pts_have[q][p] = 1;
+            if (n == 1) { /* constant polynomials */
+                mf->poly[q][0] = est[q];
+                mf->poly_n[q] = 1;
+            }
+        }
     }
-    fm->m.npoints = (unsigned)n;
-    fm->m.t_pts = fm->t, fm->m.f0_pts = fm->v[0], fm->m.q_pts = fm->v[1], fm->m.m_pts = fm->v[2];
-    fm->m.phase_pts = fm->v[3], fm->m.scale_pts = fm->v[4];
-    return 0;
-}
-
-static void free_model(fitted_model *fm)
-{
-    int q;
-    free(fm->t);
-    for (q = 0; q < MMG_CAL_NPARAMS; q++)
-        free(fm->v[q]);
+    if (n == 1) {
+        mf->have_range = 1;
+        mf->t_min = j->plan.have_range ? j->plan.t_min : mf->t_ref - SINGLE_POINT_HALF_RANGE;
+        mf->t_max = j->plan.have_range ? j->plan.t_max : mf->t_ref + SINGLE_POINT_HALF_RANGE;
+    } else {
+        mf->npoints = (unsigned)n;
+    }
+    mmg_calmodel_finish(mf);
 }
 
 /* The model as an mmg-cal-model file (docs/cal-model-format.md), so that
  * `mmg-cal build` rebuilds the same table. */
-static int write_model(const char *path, const fit_job *j, const fitted_model *fm)
+static int write_model(const char *path, const mmg_calmodel_file *mf)
 {
     FILE *f = fopen(path, "w");
-    size_t p;
+    unsigned p;
     int q;
     if (!f) {
         cli_error("cannot write %s: %s", path, strerror(errno));
@@ -360,26 +342,24 @@ static int write_model(const char *path, const fit_job *j, const fitted_model *f
             MMG_CALMODEL_VERSION);
     mmg_json_write_string(f, "fitted by mmg-cal fit");
     fputs(",\n  \"config\": ", f);
-    mmg_rec_write_config(f, &j->nominal, 2);
+    mmg_rec_write_config(f, &mf->config, 2);
     fputs(",\n  ", f);
-    num_json(f, "t_ref", fm->m.t_ref, ",\n  ");
-    if (fm->m.npoints == 0) {
-        const double *c0[MMG_CAL_NPARAMS] = {fm->m.f0_hz, fm->m.q, fm->m.pump_depth, fm->m.pump_phase_rad,
-                                             fm->m.scale};
-        num_json(f, "t_min", fm->m.t_min, ", ");
-        num_json(f, "t_max", fm->m.t_max, ",\n  ");
+    num_json(f, "t_ref", mf->t_ref, ",\n  ");
+    if (mf->npoints == 0) {
+        num_json(f, "t_min", mf->t_min, ", ");
+        num_json(f, "t_max", mf->t_max, ",\n  ");
         for (q = 0; q < MMG_CAL_NPARAMS; q++) {
             fprintf(f, "\"%s\": [", pname[q]);
-            mmg_json_write_number(f, c0[q][0]);
+            mmg_json_write_number(f, mf->poly[q][0]);
             fputs(q + 1 < MMG_CAL_NPARAMS ? "],\n  " : "]\n", f);
         }
     } else {
         fputs("\"points\": [", f);
-        for (p = 0; p < fm->m.npoints; p++) {
+        for (p = 0; p < mf->npoints; p++) {
             fprintf(f, "%s\n    {", p ? "," : "");
-            num_json(f, "t", fm->t[p], ", ");
+            num_json(f, "t", mf->t[p], ", ");
             for (q = 0; q < MMG_CAL_NPARAMS; q++)
-                num_json(f, pname[q], fm->v[q][p], q + 1 < MMG_CAL_NPARAMS ? ", " : "}");
+                num_json(f, pname[q], mf->pts[q][p], q + 1 < MMG_CAL_NPARAMS ? ", " : "}");
         }
         fputs("\n  ]\n", f);
     }
@@ -505,16 +485,18 @@ int mmg_cal_cmd_fit(int argc, char **argv)
     for (p = 0, r = 0; p < j->plan.npoints && !rc; r += j->plan.points[p].nruns, p++)
         rc = fit_point(j, p, r, quiet);
     if (!rc) {
-        fitted_model fm;
-        if (make_model(j, &fm)) {
+        mmg_calmodel_file *mf = malloc(sizeof(*mf)); /* ~200 KB: not on the stack */
+        if (!mf) {
             cli_error("out of memory");
             rc = 1;
+        } else {
+            make_model(j, mf);
+            if (table)
+                rc = mmg_calmodel_write_table(&mf->config, &mf->model, table, "the fitted model", quiet);
+            if (!rc && model_out)
+                rc = write_model(model_out, mf);
+            free(mf);
         }
-        if (!rc && table)
-            rc = mmg_calmodel_write_table(&j->nominal, &fm.m, table, "the fitted model", quiet);
-        if (!rc && model_out)
-            rc = write_model(model_out, j, &fm);
-        free_model(&fm);
     }
     if (!rc) {
         if (json)
